@@ -1,0 +1,305 @@
+// Closed-form delta for POINT and SPHERE obstacles: the diverse second implementation of the
+// delta-search and its test oracle (facts.md section 2; derivation in docs/closed-form.md).
+//
+// delta enters eq. (3) only through k = delta T_b(delta) (braking.hpp). For one link and one
+// obstacle the largest admissible k is the product bound
+//   point  : K = inf_{s in [0,1], Q(s) > 0} P(s) / Q(s),   P = |r_os|^2, Q = r_os . v_s   (eq. 3)
+//   sphere : K = inf_{s, B(s) > 0} A(s) / B(s),  A = |w_s|^2 - rho^2, B = w_s . v_s + rho |v_s|
+// (K = +inf when the denominator is never positive; K = 0 on contact). For the point the infimum is
+// attained at s in {0, 1, roots of P'Q - PQ' (a QUADRATIC, the cubic terms cancel)}: exact.
+// For the sphere |v_s| is replaced by its chord on kSpherePieces sub-intervals (an upper bound, as
+// |v_s| is convex), which gives a CONSERVATIVE K_lo <= K; the true ratio evaluated at the minimiser
+// gives K_hi >= K, so every call reports its own gap [K_lo, K_hi].
+// delta* = min(1, k^-1(beta* K)) with beta* of eq. 17 for thick links (clearance.hpp).
+#pragma once
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "safety/core/capacities.hpp"
+#include "safety/danger_zone/link_state.hpp"
+#include "safety/geometry/shapes.hpp"
+#include "safety/search/braking.hpp"
+#include "safety/search/clearance.hpp"
+
+namespace dz {
+
+// Sub-intervals of the chord bound of |v_s| for sphere obstacles. WCET: one sphere costs
+// kSpherePieces quadratic solves (~3 ratio evaluations each). Gap: see docs/closed-form.md.
+inline constexpr std::size_t kSpherePieces = 32;
+// Candidates per interval: 2 endpoints + 2 roots + 1 vertex of the quadratic.
+inline constexpr std::size_t kMaxCandidates = 5;
+
+// a0 + a1 s + a2 s^2
+template <class S>
+struct Quadratic {
+  S a0{0}, a1{0}, a2{0};
+  S operator()(S s) const { return a0 + s * (a1 + s * a2); }
+};
+
+namespace cf_detail {
+
+template <class S>
+inline S inf() { return std::numeric_limits<S>::infinity(); }
+
+// Candidate points of a s^2 + b s + c = 0 (cancellation-free roots) plus its vertex, inside [lo, hi].
+template <class S>
+inline std::size_t quadratic_candidates(S a, S b, S c, S lo, S hi, S (&out)[kMaxCandidates]) {
+  std::size_t n = 0;
+  S r[3];
+  std::size_t nr = 0;
+  if (a == S(0)) {
+    if (b != S(0)) r[nr++] = -c / b;
+  } else {
+    r[nr++] = -b / (S(2) * a);  // vertex: harmless extra candidate, catches double roots
+    const S disc = b * b - S(4) * a * c;
+    if (disc >= S(0)) {
+      const S sq = std::sqrt(disc);
+      const S q = S(-0.5) * (b + std::copysign(sq, b));
+      r[nr++] = q / a;
+      if (q != S(0)) r[nr++] = c / q;
+    }
+  }
+  for (std::size_t i = 0; i < nr; ++i) {  // bound: 3
+    if (is_finite(r[i]) && r[i] > lo && r[i] < hi && n < kMaxCandidates) out[n++] = r[i];
+  }
+  return n;
+}
+
+// Numerator N = P'Q - PQ' of (P/Q)': degree 2 because the s^3 terms cancel (docs/closed-form.md).
+template <class S>
+inline Quadratic<S> ratio_critical(const Quadratic<S>& P, const Quadratic<S>& Q) {
+  Quadratic<S> N;
+  N.a2 = P.a2 * Q.a1 - P.a1 * Q.a2;
+  N.a1 = S(2) * (P.a2 * Q.a0 - P.a0 * Q.a2);
+  N.a0 = P.a1 * Q.a0 - P.a0 * Q.a1;
+  return N;
+}
+
+// min over candidate s in [lo, hi] of num(s)/den(s) where den(s) > 0 (+inf if none). num and den
+// are functors; the candidates are lo, hi and the roots of Ncrit. Exact when num, den are the
+// quadratics whose critical numerator is Ncrit and num > 0 on [lo, hi].
+template <class S, class Num, class Den>
+inline S ratio_min(const Num& num, const Den& den, const Quadratic<S>& Ncrit, S lo, S hi, S& s_arg) {
+  S cand[kMaxCandidates];
+  std::size_t n = quadratic_candidates(Ncrit.a2, Ncrit.a1, Ncrit.a0, lo, hi, cand);
+  S best = inf<S>();
+  const S ends[2] = {lo, hi};
+  for (std::size_t i = 0; i < n + 2; ++i) {  // bound: kMaxCandidates + 2
+    const S s = i < 2 ? ends[i] : cand[i - 2];
+    const S d = den(s);
+    if (d > S(0)) {
+      const S f = num(s) / d;
+      if (f < best) { best = f; s_arg = s; }
+    }
+  }
+  return best;
+}
+
+// Parameter of the point of segment [a, b] closest to p, and its squared distance.
+template <class S>
+inline S segment_closest(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& p, S& dist2) {
+  const Vec3<S> ab = b - a;
+  const S L2 = ab.squaredNorm();
+  S t = S(0);
+  if (L2 > S(0)) {
+    t = (p - a).dot(ab) / L2;
+    t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);
+  }
+  dist2 = (p - (a + t * ab)).squaredNorm();
+  return t;
+}
+
+}  // namespace cf_detail
+
+// Product bound of one point obstacle against one thin link (exact, eq. 3).
+// K = 0 if r_o lies on the link segment (contact is never safe, whatever the velocity).
+template <class S>
+inline Status point_product_bound(const LinkState<S>& link, const Vec3<S>& r_o, S& K_out) {
+  const Status ls = link.validate();
+  if (ls != Status::Ok) return ls;
+  if (!is_finite(r_o)) return Status::NonFinite;
+  S d2 = S(0);
+  (void)cf_detail::segment_closest(link.r_a, link.r_b, r_o, d2);
+  if (!(d2 > S(0))) { K_out = S(0); return Status::Ok; }
+  const Vec3<S> r_oa = r_o - link.r_a, r_ba = link.r_b - link.r_a, v_ba = link.v_b - link.v_a;
+  Quadratic<S> P, Q;
+  P.a0 = r_oa.squaredNorm(); P.a1 = S(-2) * r_oa.dot(r_ba); P.a2 = r_ba.squaredNorm();
+  Q.a0 = r_oa.dot(link.v_a); Q.a1 = r_oa.dot(v_ba) - r_ba.dot(link.v_a); Q.a2 = -r_ba.dot(v_ba);
+  // Evaluate P, Q from the vectors (no cancellation in the coefficients).
+  auto num = [&](S s) { return (r_oa - s * r_ba).squaredNorm(); };
+  auto den = [&](S s) { return (r_oa - s * r_ba).dot(link.v_a + s * v_ba); };
+  S s_arg = S(0);
+  const S K = cf_detail::ratio_min(num, den, cf_detail::ratio_critical(P, Q), S(0), S(1), s_arg);
+  if (std::isnan(K)) return Status::NonFinite;
+  K_out = K;
+  return Status::Ok;
+}
+
+// Bracket [K_lo, K_hi] of the product bound of one sphere obstacle (centre c, radius rho >= 0)
+// against one thin link: K_lo <= K <= K_hi (K_lo is the conservative answer). K = 0 on contact
+// (the segment meets the closed ball).
+template <class S>
+inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sph, S& K_lo, S& K_hi) {
+  const Status ls = link.validate();
+  if (ls != Status::Ok) return ls;
+  const Status ss = sph.validate();
+  if (ss != Status::Ok) return ss;
+  S d2 = S(0);
+  (void)cf_detail::segment_closest(link.r_a, link.r_b, sph.c, d2);
+  if (!(std::sqrt(d2) > sph.r)) { K_lo = S(0); K_hi = S(0); return Status::Ok; }
+  const Vec3<S> w_a = sph.c - link.r_a, r_ba = link.r_b - link.r_a, v_ba = link.v_b - link.v_a;
+  const S rho = sph.r;
+  Quadratic<S> A, Q;
+  A.a0 = w_a.squaredNorm() - rho * rho; A.a1 = S(-2) * w_a.dot(r_ba); A.a2 = r_ba.squaredNorm();
+  Q.a0 = w_a.dot(link.v_a); Q.a1 = w_a.dot(v_ba) - r_ba.dot(link.v_a); Q.a2 = -r_ba.dot(v_ba);
+  auto num = [&](S s) { return (w_a - s * r_ba).squaredNorm() - rho * rho; };
+  auto q_of = [&](S s) { return (w_a - s * r_ba).dot(link.v_a + s * v_ba); };
+  auto vnorm = [&](S s) { return (link.v_a + s * v_ba).norm(); };
+  const S h = S(1) / S(kSpherePieces);
+  const S up = S(1) + S(8) * eps<S>();  // absorbs the rounding of the chord endpoints
+  S lo_best = cf_detail::inf<S>(), hi_best = cf_detail::inf<S>();
+  S n0 = vnorm(S(0)) * up;
+  for (std::size_t j = 0; j < kSpherePieces; ++j) {  // bound: kSpherePieces
+    const S s0 = S(j) * h;
+    const S s1 = (j + 1 == kSpherePieces) ? S(1) : S(j + 1) * h;
+    const S n1 = vnorm(s1) * up;
+    // Chord L(s) = l0 + l1 s >= |v_s| on [s0, s1] (convexity); Bbar = Q + rho L >= B.
+    const S l1 = (n1 - n0) / (s1 - s0);
+    const S l0 = n0 - l1 * s0;
+    Quadratic<S> Bbar = Q;
+    Bbar.a0 += rho * l0;
+    Bbar.a1 += rho * l1;
+    auto den = [&](S s) { return q_of(s) + rho * (l0 + l1 * s); };
+    S s_arg = s0;
+    const S k = cf_detail::ratio_min(num, den, cf_detail::ratio_critical(A, Bbar), s0, s1, s_arg);
+    if (k < lo_best) lo_best = k;
+    if (is_finite(k)) {  // true ratio at the minimiser: an upper bound of K
+      const S b = q_of(s_arg) + rho * vnorm(s_arg);
+      if (b > S(0)) hi_best = std::fmin(hi_best, num(s_arg) / b);
+    }
+    n0 = n1;
+  }
+  if (std::isnan(lo_best) || std::isnan(hi_best)) return Status::NonFinite;
+  K_lo = lo_best;
+  K_hi = std::fmax(hi_best, lo_best);
+  return Status::Ok;
+}
+
+// Obstacles of the closed form: views on caller-owned arrays (no copies, no heap).
+template <class S>
+struct ClosedFormObstacles {
+  const Vec3<S>* points{nullptr};
+  std::size_t n_points{0};
+  const Sphere<S>* spheres{nullptr};
+  std::size_t n_spheres{0};
+  std::size_t size() const { return n_points + n_spheres; }
+};
+
+template <class S>
+struct ClosedFormResult {
+  Status status{Status::InvalidArgument};
+  S delta{0};          // conservative (never above the true optimum, up to rounding)
+  S delta_upper{0};    // >= true optimum; == delta for point obstacles
+  S per_link_delta[kMaxLinks]{};
+  std::size_t n_links{0};
+  int limiting_link{-1};
+  int limiting_obstacle{-1};  // points first (0..n_points-1), then spheres
+};
+
+// Distance from the link segment to the obstacle set (the whole human), for eq. 17.
+template <class S>
+inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObstacles<S>& obs) {
+  S d = cf_detail::inf<S>();
+  for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
+    S d2 = S(0);
+    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.points[i], d2);
+    d = std::fmin(d, std::sqrt(d2));
+  }
+  for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
+    S d2 = S(0);
+    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
+    d = std::fmin(d, std::fmax(S(0), std::sqrt(d2) - obs.spheres[i].r));
+  }
+  return d;
+}
+
+// delta bracket of one link. Delta = clearance (eq. 15-18), d_min = distance of the segment to the
+// whole human (eq. 17; pass +inf with Delta = 0 for a thin link). limiting = obstacle index or -1.
+template <class S>
+inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormObstacles<S>& obs,
+                                     const BrakingLaw<S>& law, S Delta, S d_min, S& delta_lo,
+                                     S& delta_hi, int& limiting) {
+  if (obs.size() > kMaxShapes) return Status::CapacityExceeded;
+  if ((obs.n_points > 0 && obs.points == nullptr) || (obs.n_spheres > 0 && obs.spheres == nullptr))
+    return Status::InvalidArgument;
+  if (!is_finite(law.c0) || !is_finite(law.c1)) return Status::NonFinite;
+  if (law.c0 < S(0) || law.c1 < S(0)) return Status::OutOfRange;
+  S beta = S(0);
+  const Status bs = beta_star(Delta, d_min, beta);
+  if (bs != Status::Ok) return bs;
+  S K_lo = cf_detail::inf<S>(), K_hi = cf_detail::inf<S>();
+  limiting = -1;
+  for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes
+    S K = S(0);
+    const Status st = point_product_bound(link, obs.points[i], K);
+    if (st != Status::Ok) return st;
+    if (K < K_lo) { K_lo = K; limiting = int(i); }
+    K_hi = std::fmin(K_hi, K);
+  }
+  for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
+    S lo = S(0), hi = S(0);
+    const Status st = sphere_product_bound(link, obs.spheres[i], lo, hi);
+    if (st != Status::Ok) return st;
+    if (lo < K_lo) { K_lo = lo; limiting = int(obs.n_points + i); }
+    K_hi = std::fmin(K_hi, hi);
+  }
+  if (!(d_min > S(0)) || K_lo == S(0)) {  // contact: never safe
+    delta_lo = S(0); delta_hi = S(0);
+    return Status::Ok;
+  }
+  if (!(beta > S(0))) {
+    // Inside the clearance (beta* = 0, eq. 17): the link must be at rest unless nothing approaches.
+    const bool at_rest = link.v_a.squaredNorm() == S(0) && link.v_b.squaredNorm() == S(0);
+    delta_lo = delta_hi = at_rest ? S(1) : S(0);
+    return Status::Ok;
+  }
+  // Eq. 18: delta T_b(delta) / beta* <= K  <=>  k(delta) <= beta* K.
+  delta_lo = law.delta_for_product(is_finite(K_lo) ? beta * K_lo : K_lo);
+  delta_hi = law.delta_for_product(is_finite(K_hi) ? beta * K_hi : K_hi);
+  return Status::Ok;
+}
+
+// delta = min over links; d_min of eq. 17 is taken over all obstacles given (the whole human).
+// clearance may be nullptr (thin links). Any non-Ok status leaves delta = 0.
+template <class S>
+inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::size_t n_links,
+                                             const S* clearance, const ClosedFormObstacles<S>& obs,
+                                             const BrakingLaw<S>& law) {
+  ClosedFormResult<S> r;
+  if (links == nullptr || n_links < 1 || n_links > kMaxLinks) { r.status = Status::InvalidArgument; return r; }
+  r.n_links = n_links;
+  S best_lo = S(1), best_hi = S(1);
+  for (std::size_t i = 0; i < n_links; ++i) {  // bound: kMaxLinks
+    const S Delta = clearance != nullptr ? clearance[i] : S(0);
+    const S d_min = segment_obstacle_distance(links[i], obs);
+    S lo = S(0), hi = S(0);
+    int lim = -1;
+    const Status st = closed_form_link_delta(links[i], obs, law, Delta, d_min, lo, hi, lim);
+    if (st != Status::Ok) {
+      ClosedFormResult<S> bad;
+      bad.status = st;
+      bad.n_links = n_links;
+      return bad;
+    }
+    r.per_link_delta[i] = lo;
+    if (lo < best_lo) { best_lo = lo; r.limiting_link = int(i); r.limiting_obstacle = lim; }
+    best_hi = std::fmin(best_hi, hi);
+  }
+  r.delta = best_lo;
+  r.delta_upper = std::fmax(best_hi, best_lo);
+  r.status = Status::Ok;
+  return r;
+}
+
+}  // namespace dz
