@@ -1,0 +1,18 @@
+# Host tools (sim/): JSON input validation, mesh writers, the dz CLI end to end.
+if(NOT TARGET dz_sim OR NOT TARGET dz)
+  return()
+endif()
+
+dz_add_test(test_sim_state test_state_io.cpp)
+target_link_libraries(test_sim_state PRIVATE dz_sim)
+target_compile_definitions(test_sim_state PRIVATE DZ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+dz_add_test(test_sim_mesh test_mesh_io.cpp)
+target_link_libraries(test_sim_mesh PRIVATE dz_sim)
+
+# Runs the real dz binary (std::system): exit codes, one-line stderr errors, files written.
+dz_add_test(test_sim_cli test_cli.cpp)
+target_link_libraries(test_sim_cli PRIVATE dz_sim)
+add_dependencies(test_sim_cli dz)
+target_compile_definitions(test_sim_cli PRIVATE DZ_BINARY="$<TARGET_FILE:dz>"
+                           DZ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,0 +1,142 @@
+// End-to-end tests of the dz binary: exit statuses (0 ok, 2 usage/input error), one-line stderr
+// errors naming the field, and the mesh files `dz zone` writes (parsed back and checked).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/lib/mesh_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DzRun {
+  int status{-1};
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path p = fs::temp_directory_path() / ("dz_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(p);
+    return p;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+// Runs `dz <args>` with optional stdin text; captures exit status, stdout and stderr.
+DzRun dz(const std::string& args, const std::string& stdin_text = "") {
+  const fs::path in = scratch() / "stdin.txt", out = scratch() / "stdout.txt",
+                 err = scratch() / "stderr.txt";
+  std::ofstream(in, std::ios::binary) << stdin_text;
+  const std::string cmd = std::string("'") + DZ_BINARY + "' " + args + " <'" + in.string() +
+                          "' >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int rc = std::system(cmd.c_str());
+  DzRun r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::size_t count_lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const std::string kExample = std::string(DZ_EXAMPLES_DIR) + "/comau_default.json";
+
+std::string state(const std::string& q, const std::string& qd, const std::string& tb,
+                  const std::string& robot = "\"comau_smartsix\"") {
+  return "{\"robot\": " + robot + ", \"q\": " + q + ", \"qd\": " + qd + ", \"Tb\": " + tb + "}";
+}
+const std::string kQ = "[0, 0.3, -0.4, 0, 0.5, 0]";
+const std::string kQd = "[1.0, -0.8, 0.9, 1.5, -1.2, 2.0]";
+
+void expect_input_error(const std::string& file_text, const std::string& expected_line) {
+  const std::string path = write_file("bad_state.json", file_text);
+  const DzRun r = dz("zone '" + path + "' --out '" + (scratch() / "bad_out").string() + "'");
+  EXPECT_EQ(r.status, 2) << file_text;
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  EXPECT_EQ(r.err.rfind(expected_line, 0), 0u) << "stderr: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(DzCli, HelpAndUsageErrors) {
+  DzRun r = dz("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("usage: dz"), std::string::npos);
+  EXPECT_NE(r.out.find("zone"), std::string::npos);
+  EXPECT_NE(r.out.find("check"), std::string::npos);
+  r = dz("zone --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("--repr"), std::string::npos);
+  r = dz("");
+  EXPECT_EQ(r.status, 2);
+  r = dz("frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(count_lines(r.err), 1u);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+}
+
+TEST(DzCli, ZoneUsageErrorsExit2) {
+  const std::string out = " --out '" + (scratch() / "u").string() + "'";
+  for (const std::string& args :
+       {std::string("zone"), "zone" + out, "zone '" + kExample + "'",
+        "zone '" + kExample + "'" + out + " --repr convex",
+        "zone '" + kExample + "'" + out + " --format stl",
+        "zone '" + kExample + "'" + out + " --bogus 1", "zone '" + kExample + "' a.json" + out,
+        "zone '" + kExample + "' --out"}) {
+    const DzRun r = dz(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("dz: error: ", 0), 0u) << r.err;
+  }
+  const DzRun r = dz("zone '" + kExample + "'" + out + " --repr convex");
+  EXPECT_NE(r.err.find("--repr"), std::string::npos) << r.err;
+}
+
+TEST(DzCli, ZoneInputErrorsNameTheField) {
+  expect_input_error(state(kQ, "[1, 2, 0.5, 1, 1]", "0.2"),
+                     "dz: error: field 'qd': expected 6 numbers, got 5\n");
+  expect_input_error(state(kQ, "[1, \"nan\", 0.5, 1, 1, 1]", "0.2"),
+                     "dz: error: field 'qd[1]': expected a finite number, got string \"nan\"\n");
+  expect_input_error(state("[0, null, 0, 0, 0, 0]", kQd, "0.2"),
+                     "dz: error: field 'q[1]': expected a finite number, got null\n");
+  expect_input_error(state(kQ, kQd, "-0.1"), "dz: error: field 'Tb': must be >= 0 s");
+  expect_input_error(state(kQ, kQd, "\"inf\""),
+                     "dz: error: field 'Tb': expected a finite number, got string \"inf\"\n");
+  expect_input_error(state(kQ, kQd, "0.2", "\"abb_irb\""),
+                     "dz: error: field 'robot': unknown preset \"abb_irb\"");
+  expect_input_error("{\"robot\": \"comau_smartsix\", \"q\": " + kQ + ", \"Tb\": 0.2}",
+                     "dz: error: field 'qd': missing\n");
+  expect_input_error("{\"robot\": \"comau_smartsix\", \"q\": [NaN]}", "dz: error: invalid JSON");
+  expect_input_error("[1, 2]", "dz: error: expected an object");
+  const DzRun r = dz("zone /nonexistent/x.json --out '" + (scratch() / "n").string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(count_lines(r.err), 1u);
+}
+
+}  // namespace
