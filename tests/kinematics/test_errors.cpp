@@ -232,7 +232,7 @@ TEST(KinematicsLinks, ZeroLengthLinksAreKept) {
     EXPECT_EQ(z.o_a, z.o_b);
     EXPECT_EQ(z.R_a, z.R_b);
   }
-  // Panda: O1 = O2 (link 2) is zero-length as well, and the flange link is present.
+  // Panda: O1 = O2 and O5 = O6 (links 2 and 6) are zero-length as well; the flange link exists.
   const Chain pa = preset(Preset::FrankaPanda);
   Wire w;
   JV q, qd;
@@ -243,6 +243,8 @@ TEST(KinematicsLinks, ZeroLengthLinksAreKept) {
   ASSERT_EQ(link_states(w, links, n), Status::Ok);
   EXPECT_EQ(n, 8u);
   EXPECT_EQ(links[1].r_a, links[1].r_b);
+  EXPECT_EQ(links[5].r_a, links[5].r_b);
+  EXPECT_EQ(links[5].v_a, links[5].v_b);
   EXPECT_GT((links[7].r_b - links[7].r_a).norm(), 0.1069);  // flange d = 0.107
 }
 
