@@ -1,0 +1,218 @@
+// Gilbert-Johnson-Keerthi distance / intersection between two convex sets A and B [47],
+// with the signed-volume sub-algorithm (simplex.hpp). Allocation-free, bounded by the
+// compile-time iteration cap, fail-safe: every outcome other than a certified separation
+// (CapReached, Degenerate, NaN/Inf anywhere) answers "collision". See docs/gjk.md.
+//
+// A and B are any types with  Vec3<S> support(const Vec3<S>& d) const  (d need not be unit)
+// and  Vec3<S> center() const  (an interior point).
+//
+// Tolerance contract (T = gjk_touch_tolerance<S>(), metres, coordinates within 10 m):
+//  * Separated  =>  signed distance(A, B) >= -T  (the shapes overlap by at most T);
+//                   true distance d* in [lower_bound, distance] (gjk_distance: distance is
+//                   the witness length; distance - lower_bound <= T/2 + rel * distance, with
+//                   rel = gjk_rel_tolerance<S>(), unless a rounding stall ended the iteration).
+//  * overlap > T  =>  collides().   distance > T  =>  Separated (unless the cap is reached).
+//  Callers inflate obstacles by T so that Separated implies "not penetrating".
+#pragma once
+#include <cstdint>
+
+#include "safety/core/capacities.hpp"
+#include "safety/core/vec.hpp"
+#include "safety/gjk/simplex.hpp"
+
+namespace dz {
+
+enum class GjkStatus : std::uint8_t { Separated, Intersecting, CapReached, Degenerate };
+
+template <class S>
+struct GjkResult {
+  GjkStatus status{GjkStatus::Degenerate};
+  S distance{0};     // valid when Separated (>= 0), else 0: |witness_a - witness_b| (an upper
+                     // bound of the true distance); gjk_intersect: equals lower_bound
+  S lower_bound{0};  // certified lower bound of the true distance (>= 0) when Separated
+  Vec3<S> witness_a{Vec3<S>::Zero()};  // closest points when Separated (gjk_distance)
+  Vec3<S> witness_b{Vec3<S>::Zero()};
+  std::uint32_t iterations{0};
+  std::uint32_t support_calls{0};  // calls of A.support plus calls of B.support (work counter)
+  bool collides() const { return status != GjkStatus::Separated; }  // CapReached/Degenerate too
+};
+
+// Absolute touch tolerance in metres. It must exceed the rounding error of the support points
+// and of the gap |v| - v.w/|v| for coordinates up to 10 m: float ulp(10 m) = 9.5e-7 m, and the
+// budget of ~8 roundings gives 7.6e-6 < 1e-5 m. Double: ulp(10 m) = 1.8e-15 m, 1e-9 m (1 nm)
+// leaves six orders of magnitude. Both are far below any physical margin (>= 1 mm).
+template <class S>
+constexpr S gjk_touch_tolerance();
+template <>
+constexpr float gjk_touch_tolerance<float>() {
+  return 1e-5f;
+}
+template <>
+constexpr double gjk_touch_tolerance<double>() {
+  return 1e-9;
+}
+
+// Relative part of the convergence test: the gap |v| - v.w/|v| may also be rel |v|.
+// GJK converges only linearly on curved contacts (round cone vs capsule): a purely absolute
+// test would reach the cap there. 1e-7 (double) / 1e-5 (float, ~84 eps) relative error of a
+// distance is far below any margin; lower_bound stays certified regardless.
+template <class S>
+constexpr S gjk_rel_tolerance();
+template <>
+constexpr float gjk_rel_tolerance<float>() {
+  return 1e-5f;
+}
+template <>
+constexpr double gjk_rel_tolerance<double>() {
+  return 1e-7;
+}
+
+namespace gjk_detail {
+
+// Alias kept for existing callers; use gjk_rel_tolerance<S>().
+template <class S>
+constexpr S rel_gap() {
+  return gjk_rel_tolerance<S>();
+}
+
+template <class S>
+struct SimplexStore {
+  Vec3<S> w[4], a[4], b[4];  // Minkowski points w = a - b and their support points
+  S lambda[4]{S(0), S(0), S(0), S(0)};
+  std::uint32_t n{0};
+};
+
+template <class S>
+inline void witnesses(const SimplexStore<S>& s, GjkResult<S>& r) {
+  Vec3<S> wa = Vec3<S>::Zero(), wb = Vec3<S>::Zero();
+  for (std::uint32_t i = 0; i < s.n && i < 4; ++i) {  // bound: 4 simplex vertices
+    wa += s.lambda[i] * s.a[i];
+    wb += s.lambda[i] * s.b[i];
+  }
+  r.witness_a = wa;
+  r.witness_b = wb;
+}
+
+// Keep only the vertices the sub-algorithm used (sub.idx is increasing).
+template <class S>
+inline void reduce(const SubResult<S>& sub, SimplexStore<S>& s) {
+  SimplexStore<S> out;
+  for (std::uint32_t m = 0; m < sub.n && m < 4; ++m) {  // bound: 4 simplex vertices
+    const std::uint8_t k = sub.idx[m];
+    out.w[m] = s.w[k];
+    out.a[m] = s.a[k];
+    out.b[m] = s.b[k];
+    out.lambda[m] = sub.lambda[m];
+  }
+  out.n = sub.n;
+  s = out;
+}
+
+// The GJK loop. Intersect = true exits as soon as a separating axis is found.
+template <class S, std::uint32_t Cap, bool Intersect, class A, class B>
+GjkResult<S> run(const A& shape_a, const B& shape_b) {
+  GjkResult<S> res;  // status Degenerate until proven otherwise
+  const S tol = gjk_touch_tolerance<S>();
+  const S zero_tol = S(0.5) * tol;
+  Vec3<S> v = shape_a.center() - shape_b.center();  // a point of A - B
+  if (!is_finite(v)) return res;                   // NaN/Inf input: Degenerate (collision)
+  S vv = v.squaredNorm();
+  if (!(vv > zero_tol * zero_tol)) {  // interior points (almost) coincide
+    res.status = GjkStatus::Intersecting;
+    return res;
+  }
+  SimplexStore<S> s;
+  for (std::uint32_t it = 0; it < Cap; ++it) {  // bound: Cap (= kGjkMaxIterations)
+    res.iterations = it + 1;
+    const Vec3<S> d = -v;
+    const Vec3<S> pa = shape_a.support(d);
+    const Vec3<S> pb = shape_b.support(v);
+    res.support_calls += 2;
+    const Vec3<S> w = pa - pb;  // support of A - B in direction -v
+    if (!is_finite(w)) {
+      res.status = GjkStatus::Degenerate;
+      return res;
+    }
+    const S vw = v.dot(w);
+    const S vn = std::sqrt(vv);
+    if (Intersect && vw > S(0)) {  // -v separates: h_{A-B}(-v) < 0; lower bound vw/|v|
+      res.status = GjkStatus::Separated;
+      res.distance = vw / vn;
+      res.lower_bound = res.distance;
+      if (s.n > 0) {
+        witnesses(s, res);
+      } else {
+        res.witness_a = shape_a.center();
+        res.witness_b = shape_b.center();
+      }
+      return res;
+    }
+    // Convergence: |v| - vw/|v| <= T/2 + rel |v|; then d* in [vw/|v|, |v|] (v in conv(W)).
+    if (s.n > 0 && (vv - vw) <= (S(0.5) * tol + gjk_rel_tolerance<S>() * vn) * vn) {
+      res.status = GjkStatus::Separated;
+      res.distance = vn;
+      res.lower_bound = vw > S(0) ? vw / vn : S(0);
+      witnesses(s, res);
+      return res;
+    }
+    if (s.n >= 4) return res;  // cannot happen (4 vertices means v = 0); Degenerate
+    s.w[s.n] = w;
+    s.a[s.n] = pa;
+    s.b[s.n] = pb;
+    s.n += 1;
+    const SubResult<S> sub = signed_volumes(s.w, s.n);
+    if (sub.n == 0 || !is_finite(sub.v) || !std::isfinite(sub.vv)) {
+      res.status = GjkStatus::Degenerate;
+      return res;
+    }
+    reduce(sub, s);
+    if (sub.n == 4 || !(sub.vv > zero_tol * zero_tol)) {  // origin in (or at) the simplex
+      res.status = GjkStatus::Intersecting;
+      return res;
+    }
+    // No progress (rounding stall, typical of curved contacts near touching): the plane of
+    // the last support certifies d* >= vw/|v|. Overlap of at most T/2 reads Separated.
+    if (it > 0 && !(sub.vv < vv)) {
+      const S lb = vw / vn;
+      if (lb > -S(0.5) * tol) {
+        res.status = GjkStatus::Separated;
+        res.lower_bound = lb > S(0) ? lb : S(0);
+        res.distance = Intersect ? res.lower_bound : std::sqrt(sub.vv);
+        witnesses(s, res);
+        return res;
+      }
+      res.status = GjkStatus::Degenerate;
+      return res;
+    }
+    v = sub.v;
+    vv = sub.vv;
+  }
+  res.status = GjkStatus::CapReached;
+  return res;
+}
+
+}  // namespace gjk_detail
+
+// Distance with witness points. Cap is the iteration cap (tests instantiate a tiny one).
+template <class S, std::uint32_t Cap, class A, class B>
+GjkResult<S> gjk_distance_capped(const A& a, const B& b) {
+  return gjk_detail::run<S, Cap, false>(a, b);
+}
+
+// Boolean intersection: exits at the first separating axis (distance = its lower bound).
+template <class S, std::uint32_t Cap, class A, class B>
+GjkResult<S> gjk_intersect_capped(const A& a, const B& b) {
+  return gjk_detail::run<S, Cap, true>(a, b);
+}
+
+template <class S, class A, class B>
+GjkResult<S> gjk_distance(const A& a, const B& b) {
+  return gjk_distance_capped<S, kGjkMaxIterations>(a, b);
+}
+
+template <class S, class A, class B>
+GjkResult<S> gjk_intersect(const A& a, const B& b) {
+  return gjk_intersect_capped<S, kGjkMaxIterations>(a, b);
+}
+
+}  // namespace dz

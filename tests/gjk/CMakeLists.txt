@@ -1,0 +1,1 @@
+dz_add_test(test_gjk test_gjk.cpp)
