@@ -1,0 +1,1 @@
+dz_add_test(test_sampled_hull test_sampled_hull.cpp)
