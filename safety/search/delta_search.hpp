@@ -1,0 +1,295 @@
+// delta-search (paper Section III.E, Algorithm 2) with bounded bisection.
+// qd = delta qd_n scales every zone: o_s = r_s + k v_s^n, R_s = k |v_s^n| with
+// k(delta) = 1/2 delta T_b(delta) / beta* (eqs. 10-12, 14, 18), monotone in delta, so the zones are
+// nested and "collides" is monotone: bisection on delta is valid.
+// Returns delta_min: the largest delta VERIFIED collision-free (never Algorithm 2's delta_c, which
+// may collide); delta = 0 (stop) needs no verification. Per link i: delta_i, delta = min_i delta_i.
+// Any invalid input -> status != Ok and delta = 0. WCET bound: max_support_calls(), docs/wcet.md.
+#pragma once
+#include <cstdint>
+#include <limits>
+
+#include "safety/kinematics/dh_chain.hpp"
+#include "safety/kinematics/wire_model.hpp"
+#include "safety/search/braking.hpp"
+#include "safety/search/clearance.hpp"
+#include "safety/search/obstacle_set.hpp"
+#include "safety/search/zone_policies.hpp"
+
+namespace dz {
+
+enum class ZoneMethod : std::uint8_t { Analytic, Sampled, Exact };
+
+template <class S>
+struct SearchConfig {
+  ZoneMethod method{ZoneMethod::Analytic};
+  S tolerance{S(1e-3)};             // in (0, 1); bisection steps = ceil(log2(1/tolerance))
+  BrakingPolicy<S> braking{};
+  bool compute_separation{true};    // DeltaResult::separation (costs one distance pass)
+  // true: every per_link_delta is its own bisection result. false: link i starts its search at
+  // the current min (fewer GJK calls; per_link_delta[i] is then a verified lower bound >= delta).
+  bool exact_per_link{true};
+};
+
+template <class S>
+struct DeltaResult {
+  Status status{Status::InvalidArgument};
+  S delta{0};
+  S per_link_delta[kMaxLinks]{};
+  std::size_t n_links{0};
+  int limiting_link{-1};       // link with the smallest delta_i (< 1), -1 if delta = 1
+  int limiting_obstacle{-1};   // its obstacle's input index, -1 if none
+  std::uint32_t iterations{0};     // bisection steps, all links
+  std::uint32_t support_calls{0};  // GJK support calls (deterministic work counter)
+  S separation{0};  // min distance zones(delta) <-> inflated obstacles, 0 when touching/unknown
+};
+
+// Bisection steps for a tolerance: smallest n with 2^-n <= tol, capped by kBisectionMaxSteps.
+template <class S>
+inline std::uint32_t bisection_steps(S tol) {
+  std::uint32_t n = 0;
+  S w = S(1);
+  for (; n < kBisectionMaxSteps && w > tol; ++n) w *= S(0.5);  // bound: kBisectionMaxSteps
+  return n;
+}
+
+// WCET formula (docs/wcet.md): GJK support calls of one query are at most
+//   L * M * G * (T + (1 + B) * P + E * P),   G = 2 kGjkMaxIterations,
+// L links, M shapes, B bisection steps, P pieces per zone (kExactPieces for Exact, else 1),
+// T = 1 if some link is thick (d_min pass), E = 1 if the separation is computed.
+inline constexpr std::uint64_t kGjkMaxSupportCallsPerQuery = 2u * std::uint64_t(kGjkMaxIterations);
+constexpr std::uint64_t max_support_calls(std::size_t n_links, std::size_t n_shapes,
+                                          std::uint32_t steps, ZoneMethod method, bool thick,
+                                          bool separation) {
+  const std::uint64_t P = method == ZoneMethod::Exact ? std::uint64_t(kExactPieces) : 1u;
+  return std::uint64_t(n_links) * std::uint64_t(n_shapes) * kGjkMaxSupportCallsPerQuery *
+         ((thick ? 1u : 0u) + (1u + std::uint64_t(steps)) * P + (separation ? P : 0u));
+}
+// Absolute worst case over every admissible input.
+inline constexpr std::uint64_t kMaxSupportCallsAnalytic =
+    max_support_calls(kMaxLinks, kMaxShapes, kBisectionMaxSteps, ZoneMethod::Analytic, true, true);
+inline constexpr std::uint64_t kMaxSupportCallsExact =
+    max_support_calls(kMaxLinks, kMaxShapes, kBisectionMaxSteps, ZoneMethod::Exact, true, true);
+static_assert(kMaxSupportCallsExact < std::uint64_t(std::numeric_limits<std::uint32_t>::max()),
+              "support_calls counter must not overflow");
+
+namespace search_detail {
+
+// Collision of the prepared zone with any candidate obstacle; `hit` = storage index or -1.
+// The obstacle that collided last is tried first (early exit).
+template <class S, class Zone>
+bool zone_collides(const Zone& zone, const ObstacleSet<S>& set, const std::uint16_t* cand,
+                   std::size_t n_cand, int& hit, std::uint32_t& calls) {
+  if (hit >= 0) {
+    const std::size_t j = std::size_t(hit);
+    if (zone.may_touch(set.shape(j).bound) && zone.collides(set, j, calls)) return true;
+  }
+  for (std::size_t c = 0; c < n_cand; ++c) {  // bound: kMaxShapes
+    const std::size_t j = cand[c];
+    if (int(j) == hit || !zone.may_touch(set.shape(j).bound)) continue;
+    if (zone.collides(set, j, calls)) {
+      hit = int(j);
+      return true;
+    }
+  }
+  hit = -1;
+  return false;
+}
+
+// d_min of eq. 17: distance from the link segment to the whole inflated human, 0 on contact or on
+// any GJK status but Separated. Uses GJK's certified lower bound, so it never overestimates.
+template <class S>
+S segment_obstacle_distance(const LinkState<S>& l, const ObstacleSet<S>& set, int& argmin,
+                            std::uint32_t& calls) {
+  S best = std::numeric_limits<S>::infinity();
+  argmin = -1;
+  const Capsule<S> seg{l.r_a, l.r_b, S(0)};
+  for (std::size_t j = 0; j < set.size(); ++j) {  // bound: kMaxShapes
+    if (capsule_sphere_gap(l.r_a, l.r_b, S(0), set.shape(j).bound) >= best) continue;
+    const GjkResult<S> g = gjk_distance<S>(seg, ObstacleView<S>{&set, j});
+    calls += g.support_calls;
+    const S d = gjk_separation(g);
+    if (d < best) {
+      best = d;
+      argmin = int(j);
+    }
+    if (!(best > S(0))) return S(0);
+  }
+  return best;
+}
+
+template <class S, std::size_t N, class Zone>
+DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                          const JointVector<S, N>& qd_n, const ObstacleSet<S>& set,
+                          const SearchConfig<S>& cfg, Zone& zone) {
+  static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
+  DeltaResult<S> res;  // status InvalidArgument, delta 0
+  auto fail = [](Status st) {
+    DeltaResult<S> r;
+    r.status = st == Status::Ok ? Status::InternalMismatch : st;
+    return r;
+  };
+  if (!is_finite(cfg.tolerance)) return fail(Status::NonFinite);
+  if (!(cfg.tolerance > S(0) && cfg.tolerance < S(1))) return fail(Status::OutOfRange);
+  if (cfg.method != ZoneMethod::Analytic && cfg.method != ZoneMethod::Sampled &&
+      cfg.method != ZoneMethod::Exact)
+    return fail(Status::InvalidArgument);
+  Status st = set.validate();
+  if (st != Status::Ok) return fail(st);
+  WireModel<S, N> wire;
+  st = wire_model(chain, q, qd_n, wire);
+  if (st != Status::Ok) return fail(st);
+  LinkState<S> links[N + 1];
+  std::size_t nl = 0;
+  st = link_states(wire, links, nl);
+  if (st != Status::Ok) return fail(st);
+  if (nl < 1 || nl > N + 1) return fail(Status::InvalidArgument);
+  BrakingLaw<S> law;
+  st = make_braking_law(cfg.braking, qd_n, chain.n_joints, law);
+  if (st != Status::Ok) return fail(st);
+  const std::uint32_t steps = bisection_steps(cfg.tolerance);
+
+  S beta[N + 1];
+  int hit_of[N + 1];
+  S current_min = S(1);
+  std::uint16_t cand[kMaxShapes];
+  std::uint32_t calls = 0;
+  for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1 <= kMaxLinks
+    const LinkState<S>& l = links[i];
+    beta[i] = S(1);
+    hit_of[i] = -1;
+    res.per_link_delta[i] = S(1);
+    const bool moving = !(l.v_a.isZero(S(0)) && l.v_b.isZero(S(0)));
+    if (!moving || set.empty()) continue;  // a link at rest cannot violate eq. (1)
+    if (chain.clearance[i] > S(0)) {       // thick link: T_b* = T_b / beta* (eqs. 17-18)
+      int argmin = -1;
+      const S d_min = segment_obstacle_distance(l, set, argmin, calls);
+      st = beta_star(chain.clearance[i], d_min, beta[i]);
+      if (st != Status::Ok) return fail(st);
+      if (!(beta[i] > S(0))) {  // inside the clearance: the link must rest
+        res.per_link_delta[i] = S(0);
+        hit_of[i] = argmin;
+        current_min = S(0);
+        continue;
+      }
+    }
+    const S hi0 = cfg.exact_per_link ? S(1) : current_min;
+    if (!(hi0 > S(0))) {
+      res.per_link_delta[i] = S(0);
+      continue;
+    }
+    // Candidates: obstacles that may touch the largest zone searched (nested methods only).
+    std::size_t n_cand = 0;
+    const bool ok_hi = zone.prepare(l, law.zone_scale(hi0) / beta[i]) == Status::Ok;
+    for (std::size_t j = 0; j < set.size(); ++j)  // bound: kMaxShapes
+      if (!Zone::kNested || !ok_hi || zone.may_touch(set.shape(j).bound))
+        cand[n_cand++] = static_cast<std::uint16_t>(j);
+    int hit = -1;
+    if (ok_hi && !zone_collides(zone, set, cand, n_cand, hit, calls)) {
+      res.per_link_delta[i] = hi0;
+      continue;
+    }
+    int hit_hi = hit;
+    S lo = S(0), hi = hi0;
+    for (std::uint32_t b = 0; b < steps; ++b) {  // bound: kBisectionMaxSteps
+      if (hi - lo <= cfg.tolerance) break;  // shared upper bound: fewer steps needed
+      const S mid = lo + S(0.5) * (hi - lo);
+      if (!(mid > lo && mid < hi)) break;  // scalar resolution reached
+      ++res.iterations;
+      const bool ok = zone.prepare(l, law.zone_scale(mid) / beta[i]) == Status::Ok;
+      if (!ok || zone_collides(zone, set, cand, n_cand, hit, calls)) {  // fail safe
+        hi = mid;
+        hit_hi = hit;
+      } else {
+        lo = mid;
+        hit = hit_hi;  // retry the limiting obstacle first
+      }
+    }
+    res.per_link_delta[i] = lo;
+    hit_of[i] = hit_hi;
+    if (lo < current_min) current_min = lo;
+  }
+  // delta = min_i delta_i; the first link attaining it (if < 1) is the limiting one.
+  S delta = S(1);
+  for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1
+    if (res.per_link_delta[i] < delta) {
+      delta = res.per_link_delta[i];
+      res.limiting_link = int(i);
+    }
+  }
+  if (res.limiting_link >= 0) {
+    const int h = hit_of[std::size_t(res.limiting_link)];
+    res.limiting_obstacle = h >= 0 ? set.shape(std::size_t(h)).input_index : -1;
+  }
+  // Separation of the zones at delta (Figs. 19-21); limiting link first, pruned by bounds.
+  S sep = std::numeric_limits<S>::infinity();
+  if (cfg.compute_separation && !set.empty()) {
+    const std::size_t first = res.limiting_link >= 0 ? std::size_t(res.limiting_link) : 0;
+    for (std::size_t n = 0; n < nl && sep > S(0); ++n) {  // bound: N + 1
+      const std::size_t i = (first + n) % nl;
+      const S k = beta[i] > S(0) ? law.zone_scale(delta) / beta[i] : S(0);
+      if (zone.prepare(links[i], k) != Status::Ok) {
+        sep = S(0);
+        break;
+      }
+      for (std::size_t j = 0; j < set.size() && sep > S(0); ++j) {  // bound: kMaxShapes
+        if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
+        sep = std::fmin(sep, zone.distance(set, j, calls));
+      }
+    }
+  }
+  // No obstacle: +inf. Not computed: 0 (unknown reads as touching, the pessimistic value).
+  if (set.empty())
+    res.separation = std::numeric_limits<S>::infinity();
+  else
+    res.separation = (cfg.compute_separation && is_finite(sep)) ? sep : S(0);
+  res.n_links = nl;
+  res.delta = delta;
+  res.support_calls = calls;
+  res.status = Status::Ok;
+  return res;
+}
+
+}  // namespace search_detail
+
+// The delta-search with the configured zone representation (Analytic is the default).
+template <class S, std::size_t N>
+DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                            const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
+                            const SearchConfig<S>& cfg) {
+  switch (cfg.method) {
+    case ZoneMethod::Analytic: {
+      AnalyticZone<S> z;
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+    }
+    case ZoneMethod::Sampled: {
+#if DZ_HAVE_SAMPLED_HULL
+      SampledZone<S> z;
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+#else
+      break;
+#endif
+    }
+    case ZoneMethod::Exact: {
+      ExactZone<S> z;
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+    }
+  }
+  DeltaResult<S> r;
+  r.status = Status::InvalidArgument;
+  return r;
+}
+
+// Same bisection with a caller-supplied predicate (see CustomZone): cfg.method is ignored.
+template <class S, std::size_t N, class Collider>
+DeltaResult<S> delta_search_with(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                                 const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
+                                 const SearchConfig<S>& cfg, Collider& collider) {
+  CustomZone<S, Collider> z;
+  z.collider = &collider;
+  SearchConfig<S> c = cfg;
+  c.method = ZoneMethod::Analytic;
+  return search_detail::run_search(chain, q, qd_n, obstacles, c, z);
+}
+
+}  // namespace dz

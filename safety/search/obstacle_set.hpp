@@ -1,0 +1,272 @@
+// Obstacle set of the delta-search (human geometry, Section III.G): static storage for up to
+// kMaxShapes convex shapes (points, spheres, capsules, triangles, convex polytopes). Polytope
+// vertices live in one shared pool of kMaxObstacleVertices entries, each polytope owning a range.
+// Every shape carries an inflation radius rho (human-motion margin + gjk_touch_tolerance) that is
+// applied through the support function, h'(d) = h(d) + rho |d|, i.e. the stored shape is the
+// Minkowski sum shape + B(0, rho): a superset of the input (conservative).
+// Every shape also keeps its caller-visible input index (DeltaResult::limiting_obstacle) and an
+// inflated bounding sphere for the broad phase; the set keeps one sphere enclosing them all.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "safety/core/capacities.hpp"
+#include "safety/core/status.hpp"
+#include "safety/core/vec.hpp"
+#include "safety/geometry/shapes.hpp"
+
+namespace dz {
+
+// Shared vertex pool of all polytope obstacles of one query.
+// WCET: one polytope support call is O(its vertex count) <= kMaxPolytopeVertices; a whole pass
+// over the set (validate, broad phase setup) is O(kMaxShapes + kMaxObstacleVertices).
+inline constexpr std::size_t kMaxObstacleVertices = 2048;
+
+enum class ObstacleKind : std::uint8_t { Point, Sphere, Capsule, Triangle, Polytope };
+
+// One stored shape. Point/Sphere/Capsule are kept as a "swept segment" core [a, b] with total
+// radius r + rho (r = 0 for points, a = b for points and spheres); Triangle keeps its 3 vertices
+// inline; Polytope refers to [first, first + count) of the pool. `inflate` is rho (documented,
+// already included in `radius` for swept kinds).
+template <class S>
+struct ObstacleShape {
+  ObstacleKind kind{ObstacleKind::Point};
+  Vec3<S> a{Vec3<S>::Zero()};
+  Vec3<S> b{Vec3<S>::Zero()};
+  Vec3<S> c{Vec3<S>::Zero()};    // third triangle vertex
+  S radius{0};                   // swept kinds: core radius + inflate
+  S inflate{0};                  // rho = margin + gjk touch tolerance
+  std::uint32_t first{0};        // polytope: first pool index
+  std::uint32_t count{0};        // polytope: vertex count
+  int input_index{-1};
+  BoundingSphere<S> bound{};     // inflated bounding sphere (contains the inflated shape)
+};
+
+template <class S>
+class ObstacleSet {
+ public:
+  static constexpr std::size_t kCapacity = kMaxShapes;
+  static constexpr std::size_t kVertexCapacity = kMaxObstacleVertices;
+
+  // `touch_tolerance` is added to every shape's inflation (pass gjk_touch_tolerance<S>()): a GJK
+  // that reports Separated for overlaps up to that depth then still never misses a collision with
+  // the uninflated shape.
+  explicit ObstacleSet(S touch_tolerance = S(0)) : touch_tol_(touch_tolerance) {}
+
+  // All add_* take the human margin (>= 0, m) and an optional input index (default: the running
+  // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error the
+  // set is unchanged.
+  Status add_point(const Vec3<S>& p, S margin = S(0), int index = -1) {
+    return add_swept(ObstacleKind::Point, p, p, S(0), margin, index);
+  }
+  Status add_sphere(const Vec3<S>& c, S r, S margin = S(0), int index = -1) {
+    return add_swept(ObstacleKind::Sphere, c, c, r, margin, index);
+  }
+  Status add_capsule(const Vec3<S>& a, const Vec3<S>& b, S r, S margin = S(0), int index = -1) {
+    return add_swept(ObstacleKind::Capsule, a, b, r, margin, index);
+  }
+  Status add_triangle(const Vec3<S>& v0, const Vec3<S>& v1, const Vec3<S>& v2, S margin = S(0),
+                      int index = -1) {
+    ObstacleShape<S> s;
+    s.kind = ObstacleKind::Triangle;
+    s.a = v0;
+    s.b = v1;
+    s.c = v2;
+    const Status st = check_common(margin, s);
+    if (st != Status::Ok) return st;
+    if (!is_finite(v0) || !is_finite(v1) || !is_finite(v2)) return Status::NonFinite;
+    const Vec3<S> ctr = (v0 + v1 + v2) / S(3);
+    const S r = std::fmax((v0 - ctr).norm(), std::fmax((v1 - ctr).norm(), (v2 - ctr).norm()));
+    s.bound = {ctr, r + s.inflate};
+    return commit(s, index);
+  }
+  // Convex hull of n points (vertices need not all be extreme). InvalidArgument if n == 0 or
+  // n > kMaxPolytopeVertices; CapacityExceeded if the pool is full.
+  Status add_convex(const Vec3<S>* v, std::size_t n, S margin = S(0), int index = -1) {
+    if (v == nullptr || n == 0 || n > kMaxPolytopeVertices) return Status::InvalidArgument;
+    ObstacleShape<S> s;
+    s.kind = ObstacleKind::Polytope;
+    const Status st = check_common(margin, s);
+    if (st != Status::Ok) return st;
+    if (n > kVertexCapacity - n_vertices_) return Status::CapacityExceeded;
+    Vec3<S> ctr = Vec3<S>::Zero();
+    for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxPolytopeVertices
+      if (!is_finite(v[i])) return Status::NonFinite;
+      ctr += v[i];
+    }
+    ctr /= static_cast<S>(n);
+    S r = S(0);
+    for (std::size_t i = 0; i < n; ++i) r = std::fmax(r, (v[i] - ctr).norm());  // bound: idem
+    if (!is_finite(ctr) || !is_finite(r)) return Status::NonFinite;
+    s.first = static_cast<std::uint32_t>(n_vertices_);
+    s.count = static_cast<std::uint32_t>(n);
+    s.c = ctr;
+    s.bound = {ctr, r + s.inflate};
+    for (std::size_t i = 0; i < n; ++i) pool_[n_vertices_ + i] = v[i];  // bound: idem
+    const Status cs = commit(s, index);
+    if (cs == Status::Ok) n_vertices_ += n;
+    return cs;
+  }
+  template <std::size_t C>
+  Status add_convex(const ConvexPolytope<S, C>& p, S margin = S(0), int index = -1) {
+    const Status st = p.validate();
+    if (st != Status::Ok) return st;
+    return add_convex(p.v, p.n, margin, index);
+  }
+
+  void clear() {
+    n_ = 0;
+    n_vertices_ = 0;
+    next_ordinal_ = 0;
+    overall_ = BoundingSphere<S>{};
+  }
+
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  std::size_t vertex_count() const { return n_vertices_; }
+  S touch_tolerance() const { return touch_tol_; }
+  const ObstacleShape<S>& shape(std::size_t i) const { return shapes_[i]; }
+  const Vec3<S>& pool_vertex(std::size_t i) const { return pool_[i]; }
+  // Sphere that contains every inflated shape (meaningless if empty()).
+  const BoundingSphere<S>& overall_bound() const { return overall_; }
+
+  // Support mapping of inflated shape i: h_i(d) + rho_i |d|  (d need not be unit).
+  Vec3<S> support(std::size_t i, const Vec3<S>& d) const {
+    const ObstacleShape<S>& s = shapes_[i];
+    const Vec3<S> u = unit_or_zero(d);
+    switch (s.kind) {
+      case ObstacleKind::Point:
+      case ObstacleKind::Sphere:
+      case ObstacleKind::Capsule: {
+        const Vec3<S>& e = (d.dot(s.b - s.a) > S(0)) ? s.b : s.a;
+        return e + s.radius * u;
+      }
+      case ObstacleKind::Triangle: {
+        const S da = d.dot(s.a), db = d.dot(s.b), dc = d.dot(s.c);
+        const Vec3<S>& e = (da >= db) ? (da >= dc ? s.a : s.c) : (db >= dc ? s.b : s.c);
+        return e + s.inflate * u;
+      }
+      case ObstacleKind::Polytope: {
+        const Vec3<S>* v = pool_ + s.first;
+        std::size_t best = 0;
+        S best_dot = d.dot(v[0]);
+        for (std::size_t k = 1; k < s.count; ++k) {  // bound: kMaxPolytopeVertices
+          const S t = d.dot(v[k]);
+          if (t > best_dot) {
+            best_dot = t;
+            best = k;
+          }
+        }
+        return v[best] + s.inflate * u;
+      }
+    }
+    return s.a;  // unreachable for a valid kind
+  }
+  // An interior point of inflated shape i.
+  Vec3<S> center(std::size_t i) const {
+    const ObstacleShape<S>& s = shapes_[i];
+    switch (s.kind) {
+      case ObstacleKind::Triangle: return (s.a + s.b + s.c) / S(3);
+      case ObstacleKind::Polytope: return s.c;
+      default: return S(0.5) * (s.a + s.b);
+    }
+  }
+
+  // Structural re-check of the whole set (guards against corrupted storage). O(n + vertices).
+  Status validate() const {
+    if (n_ > kCapacity || n_vertices_ > kVertexCapacity) return Status::CapacityExceeded;
+    if (!is_finite(touch_tol_)) return Status::NonFinite;
+    for (std::size_t i = 0; i < n_; ++i) {  // bound: kMaxShapes
+      const ObstacleShape<S>& s = shapes_[i];
+      if (!is_finite(s.a) || !is_finite(s.b) || !is_finite(s.c) || !is_finite(s.radius) ||
+          !is_finite(s.inflate) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
+        return Status::NonFinite;
+      if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
+      if (s.kind == ObstacleKind::Polytope) {
+        if (s.count == 0 || s.count > kMaxPolytopeVertices ||
+            std::size_t(s.first) + std::size_t(s.count) > n_vertices_)
+          return Status::InvalidArgument;
+      } else if (s.kind != ObstacleKind::Point && s.kind != ObstacleKind::Sphere &&
+                 s.kind != ObstacleKind::Capsule && s.kind != ObstacleKind::Triangle) {
+        return Status::InvalidArgument;
+      }
+    }
+    for (std::size_t i = 0; i < n_vertices_; ++i)  // bound: kMaxObstacleVertices
+      if (!is_finite(pool_[i])) return Status::NonFinite;
+    return Status::Ok;
+  }
+
+ private:
+  Status check_common(S margin, ObstacleShape<S>& s) const {
+    if (n_ >= kCapacity) return Status::CapacityExceeded;
+    if (!is_finite(margin) || !is_finite(touch_tol_)) return Status::NonFinite;
+    if (margin < S(0) || touch_tol_ < S(0)) return Status::OutOfRange;
+    s.inflate = margin + touch_tol_;
+    return is_finite(s.inflate) ? Status::Ok : Status::NonFinite;
+  }
+  Status add_swept(ObstacleKind kind, const Vec3<S>& a, const Vec3<S>& b, S r, S margin, int index) {
+    ObstacleShape<S> s;
+    s.kind = kind;
+    const Status st = check_common(margin, s);
+    if (st != Status::Ok) return st;
+    if (!is_finite(a) || !is_finite(b) || !is_finite(r)) return Status::NonFinite;
+    if (r < S(0)) return Status::OutOfRange;
+    s.a = a;
+    s.b = b;
+    s.radius = r + s.inflate;
+    const S half = S(0.5) * (b - a).norm();
+    s.bound = {S(0.5) * (a + b), half + s.radius};
+    if (!is_finite(s.radius) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
+      return Status::NonFinite;
+    return commit(s, index);
+  }
+  // Stores the shape, grows the overall sphere (exact enclosing sphere of the old sphere and the
+  // new one, with a relative slack so rounding never makes it smaller than the true enclosure).
+  Status commit(ObstacleShape<S>& s, int index) {
+    const S slack = S(16) * eps<S>() * (S(1) + s.bound.c.template lpNorm<Eigen::Infinity>() + s.bound.r);
+    s.bound.r += slack;
+    s.input_index = index >= 0 ? index : next_ordinal_;
+    BoundingSphere<S> all = overall_;
+    if (n_ == 0) {
+      all = s.bound;
+    } else {
+      const Vec3<S> dc = s.bound.c - all.c;
+      const S dist = dc.norm();
+      if (dist + s.bound.r > all.r) {
+        if (dist + all.r <= s.bound.r) {
+          all = s.bound;
+        } else {
+          const S new_r = S(0.5) * (all.r + dist + s.bound.r);
+          const Vec3<S> new_c = all.c + ((new_r - all.r) / dist) * dc;
+          const S sl = S(16) * eps<S>() * (S(1) + new_c.template lpNorm<Eigen::Infinity>() + new_r);
+          all.c = new_c;
+          all.r = new_r + sl;
+        }
+      }
+    }
+    if (!is_finite(all.c) || !is_finite(all.r) || !is_finite(s.bound.r)) return Status::NonFinite;
+    overall_ = all;
+    shapes_[n_++] = s;
+    ++next_ordinal_;
+    return Status::Ok;
+  }
+
+  ObstacleShape<S> shapes_[kCapacity]{};
+  Vec3<S> pool_[kVertexCapacity]{};
+  std::size_t n_{0};
+  std::size_t n_vertices_{0};
+  int next_ordinal_{0};
+  S touch_tol_{0};
+  BoundingSphere<S> overall_{};
+};
+
+// Support-mapping view of one inflated obstacle, the B argument of gjk_distance/gjk_intersect.
+template <class S>
+struct ObstacleView {
+  const ObstacleSet<S>* set;
+  std::size_t index;
+  Vec3<S> support(const Vec3<S>& d) const { return set->support(index, d); }
+  Vec3<S> center() const { return set->center(index); }
+};
+
+}  // namespace dz

@@ -1,0 +1,3 @@
+dz_add_test(test_policies test_policies.cpp)
+dz_add_test(test_closed_form test_closed_form.cpp)
+dz_add_test(test_delta_search test_delta_search.cpp)
