@@ -24,9 +24,15 @@
 
 namespace dz {
 
-// Sub-intervals of the chord bound of |v_s| for sphere obstacles. WCET: one sphere costs
-// kSpherePieces quadratic solves (~3 ratio evaluations each). Gap: see docs/closed-form.md.
-inline constexpr std::size_t kSpherePieces = 32;
+// Sub-intervals of the chord bound of |v_s| for sphere obstacles, then at most kSphereRefineSteps
+// bisections of the minimising piece. WCET: one sphere costs kSpherePieces + 2 kSphereRefineSteps
+// piece solves (each ~5 ratio evaluations). Gap: see docs/closed-form.md.
+inline constexpr std::size_t kSpherePieces = 16;
+inline constexpr std::size_t kSphereRefineSteps = 48;
+inline constexpr std::size_t kMaxSpherePieces = kSpherePieces + kSphereRefineSteps;
+// Refinement stops when (K_hi - K_lo) <= this * K_hi.
+template <class S>
+constexpr S kSphereRelGap() { return S(1e-7) > S(64) * eps<S>() ? S(1e-7) : S(64) * eps<S>(); }
 // Candidates per interval: 2 endpoints + 2 roots + 1 vertex of the quadratic.
 inline constexpr std::size_t kMaxCandidates = 5;
 
@@ -156,30 +162,57 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   auto num = [&](S s) { return (w_a - s * r_ba).squaredNorm() - rho * rho; };
   auto q_of = [&](S s) { return (w_a - s * r_ba).dot(link.v_a + s * v_ba); };
   auto vnorm = [&](S s) { return (link.v_a + s * v_ba).norm(); };
-  const S h = S(1) / S(kSpherePieces);
-  const S up = S(1) + S(8) * eps<S>();  // absorbs the rounding of the chord endpoints
-  S lo_best = cf_detail::inf<S>(), hi_best = cf_detail::inf<S>();
-  S n0 = vnorm(S(0)) * up;
-  for (std::size_t j = 0; j < kSpherePieces; ++j) {  // bound: kSpherePieces
-    const S s0 = S(j) * h;
-    const S s1 = (j + 1 == kSpherePieces) ? S(1) : S(j + 1) * h;
-    const S n1 = vnorm(s1) * up;
-    // Chord L(s) = l0 + l1 s >= |v_s| on [s0, s1] (convexity); Bbar = Q + rho L >= B.
-    const S l1 = (n1 - n0) / (s1 - s0);
-    const S l0 = n0 - l1 * s0;
+  // Conservative minimum of A / Bbar on [s0, s1], Bbar = Q + rho * chord(|v_s|) >= B (convexity).
+  auto piece = [&](S s0, S s1, S& s_arg) {
+    const S n0 = vnorm(s0), n1 = vnorm(s1);
+    const S pad = S(8) * eps<S>() * std::fmax(n0, n1);  // absorbs rounding of the chord ends
+    const S m0 = n0 + pad;
+    const S l1 = (n1 + pad - m0) / (s1 - s0);
     Quadratic<S> Bbar = Q;
-    Bbar.a0 += rho * l0;
+    Bbar.a0 += rho * (m0 - l1 * s0);
     Bbar.a1 += rho * l1;
-    auto den = [&](S s) { return q_of(s) + rho * (l0 + l1 * s); };
-    S s_arg = s0;
-    const S k = cf_detail::ratio_min(num, den, cf_detail::ratio_critical(A, Bbar), s0, s1, s_arg);
-    if (k < lo_best) lo_best = k;
-    if (is_finite(k)) {  // true ratio at the minimiser: an upper bound of K
-      const S b = q_of(s_arg) + rho * vnorm(s_arg);
-      if (b > S(0)) hi_best = std::fmin(hi_best, num(s_arg) / b);
-    }
-    n0 = n1;
+    auto den = [&](S s) { return q_of(s) + rho * (m0 + l1 * (s - s0)); };
+    s_arg = s0;
+    return cf_detail::ratio_min(num, den, cf_detail::ratio_critical(A, Bbar), s0, s1, s_arg);
+  };
+  S p_lo[kMaxSpherePieces], p_hi[kMaxSpherePieces], p_val[kMaxSpherePieces];
+  S hi_best = cf_detail::inf<S>();
+  auto true_ratio = [&](S s) {  // any s gives an upper bound of K
+    const S b = q_of(s) + rho * vnorm(s);
+    return b > S(0) ? num(s) / b : cf_detail::inf<S>();
+  };
+  const S h = S(1) / S(kSpherePieces);
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < kSpherePieces; ++j) {  // bound: kSpherePieces
+    p_lo[n] = S(j) * h;
+    p_hi[n] = (j + 1 == kSpherePieces) ? S(1) : S(j + 1) * h;
+    S s_arg = p_lo[n];
+    p_val[n] = piece(p_lo[n], p_hi[n], s_arg);
+    if (is_finite(p_val[n])) hi_best = std::fmin(hi_best, true_ratio(s_arg));
+    ++n;
   }
+  // Refinement: split the piece holding the minimum (its chord bound is the loosest that
+  // matters). Splitting never lowers a piece's bound (sub-chords lie below the chord).
+  for (std::size_t step = 0; step < kSphereRefineSteps; ++step) {  // bound: kSphereRefineSteps
+    std::size_t w = 0;
+    for (std::size_t j = 1; j < n; ++j) {  // bound: kMaxSpherePieces
+      if (p_val[j] < p_val[w]) w = j;
+    }
+    if (!is_finite(p_val[w])) break;                                  // unconstrained
+    if (hi_best - p_val[w] <= kSphereRelGap<S>() * hi_best) break;     // gap small enough
+    const S mid = S(0.5) * (p_lo[w] + p_hi[w]);
+    if (!(mid > p_lo[w] && mid < p_hi[w])) break;                      // cannot split further
+    S sa = mid, sb = mid;
+    const S va = piece(p_lo[w], mid, sa);
+    const S vb = piece(mid, p_hi[w], sb);
+    p_lo[n] = mid; p_hi[n] = p_hi[w]; p_val[n] = std::fmax(vb, p_val[w]);
+    p_hi[w] = mid; p_val[w] = std::fmax(va, p_val[w]);
+    ++n;
+    if (is_finite(va)) hi_best = std::fmin(hi_best, true_ratio(sa));
+    if (is_finite(vb)) hi_best = std::fmin(hi_best, true_ratio(sb));
+  }
+  S lo_best = cf_detail::inf<S>();
+  for (std::size_t j = 0; j < n; ++j) lo_best = std::fmin(lo_best, p_val[j]);  // bound: kMaxSpherePieces
   if (std::isnan(lo_best) || std::isnan(hi_best)) return Status::NonFinite;
   K_lo = lo_best;
   K_hi = std::fmax(hi_best, lo_best);
@@ -194,6 +227,14 @@ struct ClosedFormObstacles {
   const Sphere<S>* spheres{nullptr};
   std::size_t n_spheres{0};
   std::size_t size() const { return n_points + n_spheres; }
+  // Structural check only (values are validated where they are used).
+  Status validate() const {
+    if (n_points > kMaxShapes || n_spheres > kMaxShapes || size() > kMaxShapes)
+      return Status::CapacityExceeded;
+    if ((n_points > 0 && points == nullptr) || (n_spheres > 0 && spheres == nullptr))
+      return Status::InvalidArgument;
+    return Status::Ok;
+  }
 };
 
 template <class S>
@@ -208,8 +249,10 @@ struct ClosedFormResult {
 };
 
 // Distance from the link segment to the obstacle set (the whole human), for eq. 17.
+// Precondition: obs.validate() == Ok (otherwise 0 is returned: contact, the unsafe answer).
 template <class S>
 inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObstacles<S>& obs) {
+  if (obs.validate() != Status::Ok) return S(0);
   S d = cf_detail::inf<S>();
   for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
@@ -230,9 +273,8 @@ template <class S>
 inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormObstacles<S>& obs,
                                      const BrakingLaw<S>& law, S Delta, S d_min, S& delta_lo,
                                      S& delta_hi, int& limiting) {
-  if (obs.size() > kMaxShapes) return Status::CapacityExceeded;
-  if ((obs.n_points > 0 && obs.points == nullptr) || (obs.n_spheres > 0 && obs.spheres == nullptr))
-    return Status::InvalidArgument;
+  const Status os = obs.validate();
+  if (os != Status::Ok) return os;
   if (!is_finite(law.c0) || !is_finite(law.c1)) return Status::NonFinite;
   if (law.c0 < S(0) || law.c1 < S(0)) return Status::OutOfRange;
   S beta = S(0);
@@ -278,6 +320,8 @@ inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::siz
                                              const BrakingLaw<S>& law) {
   ClosedFormResult<S> r;
   if (links == nullptr || n_links < 1 || n_links > kMaxLinks) { r.status = Status::InvalidArgument; return r; }
+  const Status os = obs.validate();
+  if (os != Status::Ok) { r.status = os; return r; }
   r.n_links = n_links;
   S best_lo = S(1), best_hi = S(1);
   for (std::size_t i = 0; i < n_links; ++i) {  // bound: kMaxLinks
