@@ -1,1 +1,6 @@
-dz_add_test(test_kinematics test_fk_reference.cpp test_velocity.cpp test_errors.cpp)
+dz_add_test(test_kinematics test_fk_reference.cpp test_velocity.cpp test_errors.cpp
+            test_generic_chain.cpp)
+# Zero-allocation proof with the counting hook owned by tests/noheap.
+dz_add_test(test_kinematics_noheap test_kinematics_noheap.cpp
+            ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp)
+target_include_directories(test_kinematics_noheap PRIVATE ${PROJECT_SOURCE_DIR})
