@@ -26,6 +26,10 @@ struct WireModel {
   }
 };
 
+// The preset capacity matches the core's named capacities (per-link arrays of the δ-search).
+static_assert(kMaxJoints + 2 == kMaxFrames, "WireModel<S, kMaxJoints> holds kMaxFrames origins");
+static_assert(kMaxJoints + 1 == kMaxLinks, "link_states<S, kMaxJoints> yields <= kMaxLinks links");
+
 namespace kin_detail {
 
 // One DH step: rotation and translation of A_i expressed in the previous frame.
