@@ -4,6 +4,7 @@
 #define EIGEN_NO_MALLOC
 #endif
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 #include <cmath>
 #include <limits>
 
