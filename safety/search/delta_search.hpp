@@ -263,12 +263,8 @@ DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>&
       return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
     }
     case ZoneMethod::Sampled: {
-#if DZ_HAVE_SAMPLED_HULL
       SampledZone<S> z;
       return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
-#else
-      break;
-#endif
     }
     case ZoneMethod::Exact: {
       ExactZone<S> z;

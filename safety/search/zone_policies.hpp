@@ -12,12 +12,7 @@
 #include <limits>
 
 #include "safety/danger_zone/danger_zone.hpp"
-#if __has_include("safety/danger_zone/sampled_hull.hpp")
 #include "safety/danger_zone/sampled_hull.hpp"
-#define DZ_HAVE_SAMPLED_HULL 1
-#else
-#define DZ_HAVE_SAMPLED_HULL 0
-#endif
 #include "safety/gjk/gjk.hpp"
 #include "safety/search/obstacle_set.hpp"
 
@@ -115,8 +110,7 @@ struct AnalyticZone {
 
 // The paper's convex hull of ~200 circumscribed samples (Section V.A), rebuilt at every scale.
 // Not exactly nested in k (the sampling frame follows o_b - o_a), so the search does no
-// candidate pre-filtering for it; the broad capsule radius is measured on the built vertices.
-#if DZ_HAVE_SAMPLED_HULL
+// candidate pre-filtering for it; the broad capsule radius adds the hull's outward bound.
 template <class S>
 struct SampledZone {
   static constexpr bool kNested = false;
@@ -134,10 +128,9 @@ struct SampledZone {
     if (hs != Status::Ok) return hs;
     a = z.o_a;
     b = z.o_b;
-    S r = S(0);
-    for (std::size_t i = 0; i < Hull::kVertices; ++i)  // bound: Hull::kVertices
-      r = std::fmax(r, search_detail::point_segment_distance(hull.vertex[i], a, b));
-    rho = r;
+    // Every hull point is within outward_bound() of the round cone, itself inside the capsule
+    // [o_a, o_b] of radius max(R_a, R_b).
+    rho = std::fmax(z.R_a, z.R_b) + hull.outward_bound();
     return is_finite(rho) ? Status::Ok : Status::NonFinite;
   }
   bool may_touch(const BoundingSphere<S>& bs) const {
@@ -157,8 +150,6 @@ struct SampledZone {
     return search_detail::gjk_separation(g);
   }
 };
-
-#endif  // DZ_HAVE_SAMPLED_HULL
 
 // Union of kExactPieces round cones over the sub-links [s_k, s_k+1] (header comment).
 template <class S>
