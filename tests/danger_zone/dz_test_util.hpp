@@ -58,8 +58,13 @@ inline Case random_case(std::mt19937_64& g) {
     case 2: l.v_a = l.v_b = V3::Zero(); break;                            // zero velocity
     case 3: l.r_b = l.r_a; break;                                         // zero-length link
     case 4: l.r_b = l.r_a; l.v_b = l.v_a; break;                          // single ball
-    case 5: l.r_b = l.r_a + 0.02 * rand_unit(g); l.v_b = 3.0 * rand_unit(g);
-            l.v_a = 0.1 * l.v_a; break;                                   // b contains a
+    case 5: {                                                              // b contains a
+      l.v_b = 3.0 * rand_unit(g);
+      const double k = 0.5 * c.Tb * c.delta;
+      l.r_a = l.r_b + k * l.v_b + 0.3 * k * 3.0 * rand_unit(g);
+      l.v_a = 0.1 * l.v_a;
+      break;
+    }
     case 6: l.r_b = l.r_a + V3(0.3 + u01(g), 0, 0); l.v_b = l.v_a; break;  // axis parallel to x
     case 7: l.v_b = -l.v_a; break;                                        // R_s = 0 mid-link
     case 8: l.r_b = l.r_a + 0.05 * rand_unit(g); break;                   // short link, fast
