@@ -280,8 +280,16 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   S beta = S(0);
   const Status bs = beta_star(Delta, d_min, beta);
   if (bs != Status::Ok) return bs;
-  S K_lo = cf_detail::inf<S>(), K_hi = cf_detail::inf<S>();
+  const Status ls = link.validate();
+  if (ls != Status::Ok) return ls;
   limiting = -1;
+  // A link at rest stays at rest for every delta (v = delta v_n = 0): it cannot violate eq. (1)
+  // and delta cannot change anything about it, so it does not limit delta (even on contact).
+  if (link.v_a.squaredNorm() == S(0) && link.v_b.squaredNorm() == S(0)) {
+    delta_lo = delta_hi = S(1);
+    return Status::Ok;
+  }
+  S K_lo = cf_detail::inf<S>(), K_hi = cf_detail::inf<S>();
   for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes
     S K = S(0);
     const Status st = point_product_bound(link, obs.points[i], K);
@@ -300,10 +308,8 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
     delta_lo = S(0); delta_hi = S(0);
     return Status::Ok;
   }
-  if (!(beta > S(0))) {
-    // Inside the clearance (beta* = 0, eq. 17): the link must be at rest unless nothing approaches.
-    const bool at_rest = link.v_a.squaredNorm() == S(0) && link.v_b.squaredNorm() == S(0);
-    delta_lo = delta_hi = at_rest ? S(1) : S(0);
+  if (!(beta > S(0))) {  // inside the clearance (beta* = 0, eq. 17): a moving link must rest
+    delta_lo = delta_hi = S(0);
     return Status::Ok;
   }
   // Eq. 18: delta T_b(delta) / beta* <= K  <=>  k(delta) <= beta* K.

@@ -103,6 +103,11 @@ TEST(ClosedForm, Degenerate) {
   rest.v_b.setZero();
   ASSERT_EQ(point_product_bound(rest, Vec3<double>(0.3, 0, 0), K), Status::Ok);
   EXPECT_EQ(K, 0.0);
+  // ... but a link at rest stays at rest for every delta: it does not limit delta.
+  const Vec3<double> on(0.3, 0, 0);
+  ClosedFormObstacles<double> oon{&on, 1, nullptr, 0};
+  EXPECT_EQ(link_delta(l, oon, constant(0.3)), 0.0);
+  EXPECT_EQ(link_delta(rest, oon, constant(0.3)), 1.0);
   // On the line but beyond the end: not contact.
   ASSERT_EQ(point_product_bound(l, Vec3<double>(1.5, 0, 0), K), Status::Ok);
   EXPECT_GT(K, 0.0);

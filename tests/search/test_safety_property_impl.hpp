@@ -1,0 +1,296 @@
+// SAFETY PROPERTY of the delta-search (issue 3 section 5), one shard per binary.
+// Random scenarios: presets and random DH chains, 1-200 points/spheres/capsules near the robot,
+// random clearances and margins, both braking modes, both scalars, all zone methods. At the
+// returned delta, for densely sampled link points s and every obstacle:
+//   * ball check (exact worst surface point): the open ball B(o_s, R_s) of eqs. 10-12, at the
+//     apparent braking time T_b* = T_b / beta*_true (eq. 18, beta* from the TRUE d_min), does not
+//     meet the obstacle (+ its margin). For a point this is condition (3); for a sphere/capsule it
+//     is condition (3) at its worst surface point (distance from o_s to the shape >= R_s).
+//   * condition (15) itself for thick links at the closest and sampled surface points.
+// Violations are counted; the shard asserts zero.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "safety/kinematics/presets.hpp"
+#include "safety/search/clearance.hpp"
+#include "safety/search/delta_search.hpp"
+
+namespace dz_safety_prop {
+using namespace dz;
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Obs {
+  int kind;  // 0 point, 1 sphere, 2 capsule
+  Vec3<double> a, b;
+  double r;       // core radius
+  double margin;  // human margin (inflation)
+};
+
+inline double seg_dist(const Vec3<double>& p, const Vec3<double>& a, const Vec3<double>& b) {
+  const Vec3<double> ab = b - a;
+  const double l2 = ab.squaredNorm();
+  double t = l2 > 0 ? (p - a).dot(ab) / l2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  return (p - (a + t * ab)).norm();
+}
+
+// Distance between segments [p0,p1] and [q0,q1] (dense + polish; test only).
+inline double seg_seg_dist(const Vec3<double>& p0, const Vec3<double>& p1, const Vec3<double>& q0,
+                           const Vec3<double>& q1) {
+  double best = 1e300, bt = 0;
+  for (int i = 0; i <= 64; ++i) {
+    const double t = i / 64.0;
+    const double d = seg_dist(p0 + t * (p1 - p0), q0, q1);
+    if (d < best) { best = d; bt = t; }
+  }
+  double lo = std::fmax(0.0, bt - 1.0 / 64), hi = std::fmin(1.0, bt + 1.0 / 64);
+  for (int it = 0; it < 60; ++it) {  // the distance is convex in t: ternary search
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    if (seg_dist(p0 + m1 * (p1 - p0), q0, q1) < seg_dist(p0 + m2 * (p1 - p0), q0, q1)) hi = m2;
+    else lo = m1;
+  }
+  return std::fmin(best, seg_dist(p0 + 0.5 * (lo + hi) * (p1 - p0), q0, q1));
+}
+
+// Signed distance from x to the (margin-inflated) obstacle.
+inline double obs_dist(const Obs& o, const Vec3<double>& x) {
+  return seg_dist(x, o.a, o.b) - o.r - o.margin;
+}
+
+// Closest point of the inflated obstacle to x, and a few other surface points.
+inline int surface_points(const Obs& o, const Vec3<double>& x, const Vec3<double>& v,
+                          Vec3<double> (&out)[20]) {
+  const Vec3<double> ab = o.b - o.a;
+  const double l2 = ab.squaredNorm();
+  double t = l2 > 0 ? (x - o.a).dot(ab) / l2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  const Vec3<double> c = o.a + t * ab;
+  const double R = o.r + o.margin;
+  int n = 0;
+  Vec3<double> u = x - c;
+  u = u.norm() > 0 ? Vec3<double>(u / u.norm()) : Vec3<double>(1, 0, 0);
+  out[n++] = c + R * u;
+  if (R <= 0) return n;
+  const Vec3<double> vn = v.norm() > 0 ? Vec3<double>(v / v.norm()) : Vec3<double>(0, 0, 1);
+  out[n++] = c - R * vn;  // the point the link moves towards most directly
+  for (int k = 0; k < 14; ++k) {  // Fibonacci sphere
+    const double z = 1.0 - (2.0 * k + 1.0) / 14.0, rr = std::sqrt(std::fmax(0.0, 1 - z * z));
+    const double ph = k * 2.399963229728653;
+    out[n++] = c + R * Vec3<double>(rr * std::cos(ph), rr * std::sin(ph), z);
+  }
+  return n;
+}
+
+inline DhChain<double, kMaxJoints> random_chain(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  DhChain<double, kMaxJoints> c;
+  if (U(rng) < 0.5) {
+    const Preset presets[5] = {Preset::ComauSmartSix, Preset::Ur5e, Preset::Ur10e,
+                               Preset::FrankaPanda, Preset::KukaIiwa14};
+    EXPECT_EQ(make_preset(presets[rng() % 5], c), Status::Ok);
+  } else {
+    c.convention = U(rng) < 0.5 ? DhConvention::Standard : DhConvention::Modified;
+    c.n_joints = 2 + rng() % 6;
+    const double alphas[4] = {0.0, kPi / 2, -kPi / 2, kPi};
+    for (std::size_t i = 0; i < c.n_joints; ++i) {
+      c.row[i].d = U(rng) < 0.4 ? 0.0 : 0.8 * (U(rng) - 0.5);
+      c.row[i].a = U(rng) < 0.4 ? 0.0 : 1.0 * (U(rng) - 0.5);
+      c.row[i].alpha = U(rng) < 0.7 ? alphas[rng() % 4] : 2 * kPi * (U(rng) - 0.5);
+      c.row[i].theta_offset = U(rng) < 0.5 ? 0.0 : 2 * kPi * (U(rng) - 0.5);
+      c.q_min[i] = -kPi;
+      c.q_max[i] = kPi;
+      c.qd_max[i] = 1.0 + 2.0 * U(rng);
+      c.qdd_max[i] = 5.0 + 15.0 * U(rng);
+    }
+    c.has_flange = U(rng) < 0.3;
+    if (c.has_flange) c.flange.d = 0.2 * U(rng);
+  }
+  const bool thick = U(rng) < 0.5;
+  for (std::size_t i = 0; i <= kMaxJoints; ++i) c.clearance[i] = thick ? 0.12 * U(rng) : 0.0;
+  EXPECT_EQ(c.validate(), Status::Ok);
+  return c;
+}
+
+struct ShardStats {
+  long scenarios = 0, constrained = 0, zero = 0, one = 0, checks = 0, violations = 0, errors = 0;
+  double worst = 1e300;  // smallest (obstacle distance - R_s) seen over all checks (m)
+};
+
+template <class S>
+void run_scenario(std::mt19937& rng, ShardStats& st) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  using Chain = DhChain<double, kMaxJoints>;
+  const Chain cd = random_chain(rng);
+  JointVector<double, kMaxJoints> q, qd;
+  q.setZero();
+  qd.setZero();
+  for (std::size_t i = 0; i < cd.n_joints; ++i) {
+    const double lo = std::fmax(cd.q_min[i], -kPi), hi = std::fmin(cd.q_max[i], kPi);
+    q[Eigen::Index(i)] = lo + (hi - lo) * U(rng);
+    qd[Eigen::Index(i)] = cd.qd_max[i] * (2 * U(rng) - 1);
+  }
+  // Scalar S versions of everything the search sees; the check runs in double on the S values.
+  DhChain<S, kMaxJoints> cs;
+  cs.convention = cd.convention;
+  cs.n_joints = cd.n_joints;
+  cs.has_flange = cd.has_flange;
+  cs.flange = {S(cd.flange.d), S(cd.flange.a), S(cd.flange.alpha), S(cd.flange.theta_offset)};
+  for (std::size_t i = 0; i < kMaxJoints; ++i) {
+    cs.row[i] = {S(cd.row[i].d), S(cd.row[i].a), S(cd.row[i].alpha), S(cd.row[i].theta_offset)};
+    cs.q_min[i] = S(cd.q_min[i]); cs.q_max[i] = S(cd.q_max[i]);
+    cs.qd_max[i] = S(cd.qd_max[i]); cs.qdd_max[i] = S(cd.qdd_max[i]);
+  }
+  for (std::size_t i = 0; i <= kMaxJoints; ++i) cs.clearance[i] = S(cd.clearance[i]);
+  const JointVector<S, kMaxJoints> qs = q.cast<S>(), qds = qd.cast<S>();
+  // Link states for placing obstacles (double, from the S inputs).
+  WireModel<double, kMaxJoints> w;
+  ASSERT_EQ(wire_model(cd, qs.template cast<double>().eval(), qds.template cast<double>().eval(), w), Status::Ok);
+  LinkState<double> links[kMaxJoints + 1];
+  std::size_t nl = 0;
+  ASSERT_EQ(link_states(w, links, nl), Status::Ok);
+
+  // Obstacles near random link points.
+  const double pick = U(rng);
+  const int n_obs = pick < 0.7 ? 1 + int(rng() % 8) : (pick < 0.95 ? 9 + int(rng() % 32)
+                                                                   : 41 + int(rng() % 160));
+  Obs obs[200];
+  ObstacleSet<S> set(gjk_touch_tolerance<S>());
+  const double margin_scale = U(rng) < 0.3 ? 0.05 : 0.0;
+  for (int j = 0; j < n_obs; ++j) {
+    Obs& o = obs[j];
+    o.kind = int(rng() % 3);
+    const LinkState<double>& l = links[rng() % nl];
+    Vec3<double> dir(2 * U(rng) - 1, 2 * U(rng) - 1, 2 * U(rng) - 1);
+    dir = dir.norm() > 0 ? Vec3<double>(dir / dir.norm()) : Vec3<double>(1, 0, 0);
+    o.a = l.r(-0.2 + 1.4 * U(rng)) + (0.1 + 1.4 * U(rng)) * dir;
+    o.b = o.a;
+    o.r = 0;
+    o.margin = margin_scale * U(rng);
+    if (o.kind == 1) o.r = 0.2 * U(rng);
+    if (o.kind == 2) {
+      o.b = o.a + 0.4 * Vec3<double>(2 * U(rng) - 1, 2 * U(rng) - 1, 2 * U(rng) - 1);
+      o.r = 0.15 * U(rng);
+    }
+    // Round-trip through S so the check sees exactly the search's obstacle.
+    o.a = o.a.cast<S>().template cast<double>();
+    o.b = o.b.cast<S>().template cast<double>();
+    o.r = double(S(o.r));
+    o.margin = double(S(o.margin));
+    Status as = Status::Ok;
+    if (o.kind == 0) as = set.add_point(o.a.cast<S>(), S(o.margin));
+    if (o.kind == 1) as = set.add_sphere(o.a.cast<S>(), S(o.r), S(o.margin));
+    if (o.kind == 2) as = set.add_capsule(o.a.cast<S>(), o.b.cast<S>(), S(o.r), S(o.margin));
+    ASSERT_EQ(as, Status::Ok);
+  }
+  SearchConfig<S> cfg;
+  const double mpick = U(rng);
+  cfg.method = ZoneMethod::Analytic;
+  if (n_obs <= 12 && mpick < 0.12) cfg.method = ZoneMethod::Exact;
+#if DZ_HAVE_SAMPLED_HULL
+  if (n_obs <= 12 && mpick > 0.9) cfg.method = ZoneMethod::Sampled;
+#endif
+  cfg.tolerance = U(rng) < 0.5 ? S(1e-3) : S(1e-2);
+  cfg.compute_separation = false;
+  if (U(rng) < 0.5) {
+    cfg.braking.mode = BrakingPolicy<S>::Constant;
+    cfg.braking.Tb = S(0.05 + 0.45 * U(rng));
+  } else {
+    cfg.braking.mode = BrakingPolicy<S>::Adaptive;
+    cfg.braking.Tr = S(0.1 * U(rng));
+    cfg.braking.n_joints = cs.n_joints;
+    for (std::size_t i = 0; i < cs.n_joints; ++i) cfg.braking.qdd_max[i] = cs.qdd_max[i];
+  }
+  const DeltaResult<S> r = delta_search(cs, qs, qds, set, cfg);
+  ++st.scenarios;
+  if (r.status != Status::Ok) { ++st.errors; return; }
+#ifndef DZ_SAFETY_PROP_MUTATE
+#define DZ_SAFETY_PROP_MUTATE 1.0  // > 1 only to prove the check can fail (not in CI)
+#endif
+  const double delta = std::fmin(1.0, double(r.delta) * DZ_SAFETY_PROP_MUTATE);
+  if (delta <= 0) { ++st.zero; return; }  // a stop is always safe
+  if (delta >= 1) ++st.one; else ++st.constrained;
+
+  // Braking time at delta, in double from the S policy.
+  BrakingPolicy<double> bp;
+  bp.mode = cfg.braking.mode == BrakingPolicy<S>::Constant ? BrakingPolicy<double>::Constant
+                                                           : BrakingPolicy<double>::Adaptive;
+  bp.Tb = double(cfg.braking.Tb);
+  bp.Tr = double(cfg.braking.Tr);
+  bp.n_joints = cfg.braking.n_joints;
+  for (std::size_t i = 0; i < kMaxJoints; ++i) bp.qdd_max[i] = double(cfg.braking.qdd_max[i]);
+  const JointVector<double, kMaxJoints> qdd = qds.template cast<double>();
+  BrakingLaw<double> law;
+  ASSERT_EQ(make_braking_law(bp, qdd, cd.n_joints, law), Status::Ok);
+  const double Tb = law.Tb(delta);
+  const double slack = std::is_same<S, float>::value ? 2e-5 : 1e-9;
+  constexpr int kS = 96;  // link samples
+  for (std::size_t i = 0; i < nl; ++i) {
+    const LinkState<double>& l = links[i];
+    if (l.v_a.squaredNorm() == 0 && l.v_b.squaredNorm() == 0) continue;  // at rest for all delta
+    const double Delta = double(cs.clearance[i]);
+    double d_min = 1e300;
+    for (int j = 0; j < n_obs; ++j) {
+      const Obs& o = obs[j];
+      d_min = std::fmin(d_min, seg_seg_dist(l.r_a, l.r_b, o.a, o.b) - o.r - o.margin);
+    }
+    double beta = 1;
+    ASSERT_EQ(beta_star(Delta, d_min, beta), Status::Ok);
+    if (!(beta > 0)) {  // inside the clearance: a moving link must rest
+      ++st.checks;
+      if (delta > 0) ++st.violations;
+      continue;
+    }
+    const double k = 0.5 * delta * Tb / beta;  // eqs. 10-12 with T_b* (eq. 18)
+    for (int si = 0; si <= kS; ++si) {
+      const double s = double(si) / kS;
+      const Vec3<double> rs = l.r(s), vn = l.v(s);
+      const Vec3<double> o_s = rs + k * vn;
+      const double R_s = k * vn.norm();
+      for (int j = 0; j < n_obs; ++j) {
+        const Obs& o = obs[j];
+        if (R_s > 0) {
+          ++st.checks;
+          const double m = obs_dist(o, o_s) - R_s;
+          st.worst = std::fmin(st.worst, m);
+          if (m < -slack * (1 + R_s)) ++st.violations;
+        }
+        if (Delta > 0 && si % 4 == 0) {  // condition (15) directly at surface points
+          Vec3<double> pts[20];
+          const int np = surface_points(o, rs, vn, pts);
+          for (int p = 0; p < np; ++p) {
+            ++st.checks;
+            const Vec3<double> r_os = pts[p] - rs;
+            const double d = r_os.norm(), gap = std::fmax(0.0, d - Delta);
+            if (Tb * r_os.dot(delta * vn) > d * gap + slack * (1 + d)) ++st.violations;
+          }
+        }
+      }
+    }
+  }
+}
+
+inline void run_shard(unsigned seed, int n_double, int n_float) {
+  std::mt19937 rng(seed);
+  ShardStats sd, sf;
+  for (int i = 0; i < n_double; ++i) run_scenario<double>(rng, sd);
+  for (int i = 0; i < n_float; ++i) run_scenario<float>(rng, sf);
+  for (int k = 0; k < 2; ++k) {
+    const ShardStats& s = k == 0 ? sd : sf;
+    std::printf("%s: scenarios %ld (constrained %ld, delta=0 %ld, delta=1 %ld, errors %ld), "
+                "checks %ld, violations %ld, worst margin %.3g m\n",
+                k == 0 ? "double" : "float", s.scenarios, s.constrained, s.zero, s.one, s.errors,
+                s.checks, s.violations, s.worst);
+    EXPECT_EQ(s.violations, 0);
+    EXPECT_EQ(s.errors, 0);
+    EXPECT_GT(s.constrained, s.scenarios / 10);  // not vacuous
+  }
+}
+
+}  // namespace dz_safety_prop

@@ -1,0 +1,19 @@
+// Safety-property shard 0 of 4 (see test_safety_property_impl.hpp). Seeds differ per shard.
+#include "test_safety_property_impl.hpp"
+
+// 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard); a tenth in Debug builds.
+#ifdef NDEBUG
+#define DZ_SAFETY_PROP_SCALE 1
+#else
+#define DZ_SAFETY_PROP_SCALE 10
+#endif
+#ifndef DZ_SAFETY_PROP_DOUBLE
+#define DZ_SAFETY_PROP_DOUBLE (20000 / DZ_SAFETY_PROP_SCALE)
+#endif
+#ifndef DZ_SAFETY_PROP_FLOAT
+#define DZ_SAFETY_PROP_FLOAT (6000 / DZ_SAFETY_PROP_SCALE)
+#endif
+
+TEST(SafetyProperty, Shard0) {
+  dz_safety_prop::run_shard(1000u + 0, DZ_SAFETY_PROP_DOUBLE, DZ_SAFETY_PROP_FLOAT);
+}
