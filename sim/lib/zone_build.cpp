@@ -5,14 +5,8 @@
 
 #include "safety/kinematics/wire_model.hpp"
 
-#if __has_include("safety/danger_zone/sampled_hull.hpp")
-#include "safety/danger_zone/sampled_hull.hpp"
-#define DZ_SIM_HAVE_HULL 1
-#endif
-#if __has_include("safety/danger_zone/exact_mesh.hpp")
 #include "safety/danger_zone/exact_mesh.hpp"
-#define DZ_SIM_HAVE_EXACT 1
-#endif
+#include "safety/danger_zone/sampled_hull.hpp"
 
 namespace dz::sim {
 
@@ -35,11 +29,9 @@ Mesh to_mesh(const M& m, const std::string& name) {
   return out;
 }
 
-#ifdef DZ_SIM_HAVE_HULL
 // Drawing resolution of the analytic round cone (the hull is circumscribed, so the drawing
 // contains the analytic zone; it is only a visual).
 using AnalyticDrawing = SampledHull<double, kAnalyticDrawRings, kAnalyticDrawSectors>;
-#endif
 
 }  // namespace
 
@@ -83,37 +75,25 @@ std::vector<LinkZone> build_zones(const StateSpec& s, ZoneRepr repr) {
     const std::string name = "link_" + std::to_string(i) + " " + zone_repr_name(repr);
     switch (repr) {
       case ZoneRepr::Analytic: {
-#ifdef DZ_SIM_HAVE_HULL
         auto h = std::make_unique<AnalyticDrawing>();
         st = h->build(z.zone);
         if (st != Status::Ok) fail(what + "SampledHull::build (analytic drawing)", st);
         z.mesh = to_mesh(*h, name);
-#else
-        throw std::runtime_error("analytic drawing needs safety/danger_zone/sampled_hull.hpp");
-#endif
         break;
       }
       case ZoneRepr::Sampled: {
-#ifdef DZ_SIM_HAVE_HULL
         auto h = std::make_unique<SampledHull200<double>>();
         st = h->build(z.zone);
         if (st != Status::Ok) fail(what + "SampledHull200::build", st);
         z.mesh = to_mesh(*h, name);
-#else
-        throw std::runtime_error("sampled hull needs safety/danger_zone/sampled_hull.hpp");
-#endif
         break;
       }
       case ZoneRepr::Exact: {
-#ifdef DZ_SIM_HAVE_EXACT
-        auto m = std::make_unique<ExactMesh<double>>();
+        auto m = std::make_unique<ExactMeshDefault<double>>();
         st = m->build(z.zone, links[i], s.Tb, 1.0);
         if (st != Status::Ok) fail(what + "ExactMesh::build", st);
         z.mesh = to_mesh(*m, name);
         z.outward_bound = m->outward_bound();
-#else
-        throw std::runtime_error("exact mesh needs safety/danger_zone/exact_mesh.hpp");
-#endif
         break;
       }
     }

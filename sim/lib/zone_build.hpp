@@ -1,6 +1,7 @@
 // Danger zones of every link of a StateSpec at delta = 1 (eqs. 10-12), as triangle meshes for
 // `dz zone`. Representations: analytic round cone (drawn as a fine circumscribed SampledHull),
-// the paper's sampled hull (SampledHull200) and the exact non-convex boundary (ExactMesh).
+// the paper's sampled hull (SampledHull200) and the exact non-convex boundary
+// (ExactMeshDefault). All three are circumscribed: each mesh contains its zone.
 #pragma once
 #include <cstddef>
 #include <string>

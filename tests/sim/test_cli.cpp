@@ -139,4 +139,54 @@ TEST(DzCli, ZoneInputErrorsNameTheField) {
   EXPECT_EQ(count_lines(r.err), 1u);
 }
 
+// Parses every written file back: counts match the summary, indices in range, every mesh closed
+// (each edge shared by exactly two triangles), outward-oriented, and zones.<ext> is the union.
+void check_zone_output(const std::string& repr, const std::string& fmt, std::size_t verts) {
+  const fs::path dir = scratch() / ("zone_" + repr + "_" + fmt);
+  fs::remove_all(dir);
+  const DzRun r = dz("zone '" + kExample + "' --repr " + repr + " --format " + fmt + " --out '" +
+                     dir.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(count_lines(r.out), 7u) << r.out;  // 6 Comau links + the merged file
+  const dz::sim::MeshFormat f = fmt == "ply" ? dz::sim::MeshFormat::Ply : dz::sim::MeshFormat::Obj;
+  std::size_t total_v = 0, total_t = 0;
+  for (int i = 0; i < 6; ++i) {
+    const fs::path p = dir / ("link_" + std::to_string(i) + "." + fmt);
+    ASSERT_TRUE(fs::exists(p)) << p;
+    const dz::sim::Mesh m = dz::sim::read_mesh_file(p.string(), f);
+    if (verts > 0) {
+      EXPECT_EQ(m.vertices.size(), verts) << p;
+    }
+    const auto t = dz::sim::check_topology(m);
+    EXPECT_TRUE(t.indices_in_range) << p;
+    EXPECT_TRUE(t.closed) << p;
+    EXPECT_TRUE(t.consistently_oriented) << p;
+    EXPECT_GT(dz::sim::signed_volume(m), 0.0) << p;
+    const std::string line = "link " + std::to_string(i) + ": " + std::to_string(m.vertices.size()) +
+                             " vertices, " + std::to_string(m.triangles.size()) + " triangles";
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+    total_v += m.vertices.size();
+    total_t += m.triangles.size();
+  }
+  const dz::sim::Mesh all = dz::sim::read_mesh_file((dir / ("zones." + fmt)).string(), f);
+  EXPECT_EQ(all.vertices.size(), total_v);
+  EXPECT_EQ(all.triangles.size(), total_t);
+  EXPECT_TRUE(dz::sim::check_topology(all).closed);
+  // Link 0 (O0 -> O1): v_a = 0, |v_b| = a1 |qd1| = 0.15 m/s, so R_b = Tb/2 * 0.15 = 0.021173 m.
+  EXPECT_NE(r.out.find("link 0: "), std::string::npos);
+  EXPECT_NE(r.out.find("R_a = 0.000000 m, R_b = 0.021173 m"), std::string::npos) << r.out;
+}
+
+TEST(DzCli, ZoneSampledPlyAndObj) {
+  check_zone_output("sampled", "ply", 202);
+  check_zone_output("sampled", "obj", 202);
+}
+
+TEST(DzCli, ZoneAnalyticDrawing) { check_zone_output("analytic", "ply", 0); }
+
+TEST(DzCli, ZoneExactMesh) {
+  check_zone_output("exact", "obj", 0);
+}
+
 }  // namespace
