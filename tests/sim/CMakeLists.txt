@@ -16,3 +16,6 @@ target_link_libraries(test_sim_cli PRIVATE dz_sim)
 add_dependencies(test_sim_cli dz)
 target_compile_definitions(test_sim_cli PRIVATE DZ_BINARY="$<TARGET_FILE:dz>"
                            DZ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+dz_add_test(test_sim_scenario test_scenario.cpp)
+target_link_libraries(test_sim_scenario PRIVATE dz_sim)

@@ -189,4 +189,101 @@ TEST(DzCli, ZoneExactMesh) {
   check_zone_output("exact", "obj", 0);
 }
 
+// ---- dz check ----------------------------------------------------------------------------
+
+const std::string kScenario = std::string(DZ_EXAMPLES_DIR) + "/scenario_comau.json";
+
+std::vector<std::string> split_lines(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+std::string scenario_line(const std::string& id, const std::string& qd,
+                          const std::string& extra = "") {
+  return "{\"id\": " + id + ", \"robot\": \"comau_smartsix\", \"q\": " + kQ +
+         ", \"qd_nominal\": " + qd + ", \"braking\": {\"mode\": \"constant\", \"Tb\": 0.2823}, " +
+         "\"obstacles\": [{\"type\": \"point\", \"p\": [1.05, 0.15, 1.25]}]" + extra + "}";
+}
+
+TEST(DzCli, CheckSingleFile) {
+  const DzRun r = dz("check '" + kScenario + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  ASSERT_EQ(count_lines(r.out), 1u) << r.out;
+  for (const char* k : {"\"delta\":", "\"per_link_delta\":[", "\"limiting_link\":5",
+                        "\"limiting_obstacle\":0", "\"iterations\":", "\"support_calls\":",
+                        "\"separation\":", "\"compute_ns\":", "\"status\":\"ok\"",
+                        "\"id\":\"comau-default\"", "\"repeat\":5"})
+    EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
+  // The same scenario through stdin.
+  const DzRun s = dz("check -", slurp(kScenario));
+  EXPECT_EQ(s.status, 0) << s.err;
+  EXPECT_NE(s.out.find("\"limiting_link\":5"), std::string::npos) << s.out;
+}
+
+TEST(DzCli, CheckSingleFileErrorsExit2) {
+  const std::string bad = write_file("bad_scenario.json", scenario_line("1", "[1, 2, 3, 4, 5]"));
+  DzRun r = dz("check '" + bad + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  EXPECT_EQ(r.err, "dz: error: field 'qd_nominal': expected 6 numbers, got 5\n");
+  EXPECT_EQ(r.out, "{\"error\":\"field 'qd_nominal': expected 6 numbers, got 5\",\"id\":1}\n");
+  r = dz("check /nonexistent.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(count_lines(r.err), 1u);
+  for (const std::string& args : std::vector<std::string>{"check", "check a.json b.json",
+                                  "check --batch '" + kScenario + "'", "check --frob"}) {
+    r = dz(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1u) << args << ": " << r.err;
+  }
+}
+
+TEST(DzCli, CheckBatchKeepsOrderAndContinuesAfterErrors) {
+  const std::string qd = "[1.0, -0.8, 0.9, 1.5, -1.2, 2.0]";
+  std::string in;
+  in += scenario_line("\"a\"", qd) + "\n";                                     // ok
+  in += scenario_line("\"b\"", "[1, 2]") + "\n";                               // bad length
+  in += "\n";                                                                // empty line
+  in += "{not json\n";                                                       // syntax error
+  in += scenario_line("\"c\"", qd, ", \"method\": \"closed_form\"") + "\n";     // ok
+  in += scenario_line("\"d\"", qd, ", \"tolerance\": 2") + "\n";               // bad tolerance
+  in += scenario_line("\"e\"", "[2.0, -1.6, 1.8, 3.0, -2.4, 4.0]") + "\n";    // ok, 2 qd_n
+  in += scenario_line("\"f\"", qd, ", \"scalar\": \"float\", \"method\": \"sampled_libccd\"");  // no final newline
+  const DzRun r = dz("check --batch", in);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = split_lines(r.out);
+  ASSERT_EQ(lines.size(), 8u) << r.out;
+  EXPECT_EQ(lines[0].rfind("{", 0), 0u);
+  EXPECT_NE(lines[0].find("\"id\":\"a\""), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("\"status\":\"ok\""), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1], "{\"error\":\"field 'qd_nominal': expected 6 numbers, got 2\",\"id\":\"b\"}");
+  EXPECT_EQ(lines[2], "{\"error\":\"empty line\"}");
+  EXPECT_EQ(lines[3].rfind("{\"error\":\"invalid JSON", 0), 0u) << lines[3];
+  EXPECT_NE(lines[4].find("\"id\":\"c\""), std::string::npos) << lines[4];
+  EXPECT_NE(lines[4].find("\"method\":\"closed_form\""), std::string::npos) << lines[4];
+  EXPECT_NE(lines[5].find("\"error\":\"field 'tolerance'"), std::string::npos) << lines[5];
+  EXPECT_NE(lines[6].find("\"id\":\"e\""), std::string::npos) << lines[6];
+  EXPECT_NE(lines[7].find("\"id\":\"f\""), std::string::npos) << lines[7];
+  EXPECT_NE(lines[7].find("\"scalar\":\"float\""), std::string::npos) << lines[7];
+  // Doubling qd_n halves the admissible delta (constant Tb: the zone depends on delta qd_n only).
+  auto delta_of = [](const std::string& l) {
+    const std::size_t p = l.find("\"delta\":");
+    return std::stod(l.substr(p + 8));
+  };
+  const double da = delta_of(lines[0]), de = delta_of(lines[6]);
+  EXPECT_GT(da, 0.1);
+  EXPECT_LT(da, 0.9);
+  EXPECT_NEAR(de, 0.5 * da, 2e-3);
+}
+
+TEST(DzCli, CheckBatchOfNothingIsNothing) {
+  const DzRun r = dz("check --batch", "");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace

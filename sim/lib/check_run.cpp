@@ -1,0 +1,223 @@
+#include "sim/lib/check_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "safety/gjk/gjk.hpp"
+#include "safety/kinematics/wire_model.hpp"
+#include "safety/search/braking.hpp"
+#include "safety/search/closed_form.hpp"
+#include "safety/search/delta_search.hpp"
+#include "safety/search/obstacle_set.hpp"
+#include "sim/lib/libccd_check.hpp"
+
+namespace dz::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <class S>
+S narrow(double x, const std::string& path) {
+  const S v = static_cast<S>(x);
+  if (!std::isfinite(v)) throw InputError(path, "value overflows the scalar type");
+  return v;
+}
+
+template <class S>
+Vec3<S> vec(const std::array<double, 3>& a, const std::string& path) {
+  return Vec3<S>(narrow<S>(a[0], path), narrow<S>(a[1], path), narrow<S>(a[2], path));
+}
+
+// JSON number, or null for NaN/Inf (JSON has neither).
+template <class S>
+Json number(S x) {
+  return std::isfinite(x) ? Json(static_cast<double>(x)) : Json(nullptr);
+}
+
+std::int64_t median(std::vector<std::int64_t> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+template <class S>
+BrakingPolicy<S> braking_policy(const ScenarioSpec& s) {
+  BrakingPolicy<S> b;
+  if (s.braking.mode == BrakingSpec::Mode::Constant) {
+    b.mode = BrakingPolicy<S>::Constant;
+    b.Tb = narrow<S>(s.braking.Tb, "braking.Tb");
+  } else {
+    b.mode = BrakingPolicy<S>::Adaptive;
+    b.Tr = narrow<S>(s.braking.Tr, "braking.Tr");
+    b.n_joints = s.braking.qdd_max.size();
+    for (std::size_t i = 0; i < b.n_joints && i < kMaxJoints; ++i)
+      b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i], index("braking.qdd_max", i));
+  }
+  return b;
+}
+
+template <class S>
+void fill_obstacles(const ScenarioSpec& s, ObstacleSet<S>& set) {
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const ObstacleSpec& o = s.obstacles[i];
+    const std::string path = index("obstacles", i);
+    const int idx = static_cast<int>(i);
+    Status st = Status::Ok;
+    switch (o.type) {
+      case ObstacleSpec::Type::Point:
+        st = set.add_point(vec<S>(o.p, path), S(0), idx);
+        break;
+      case ObstacleSpec::Type::Sphere:
+        st = set.add_sphere(vec<S>(o.p, path), narrow<S>(o.r, path), S(0), idx);
+        break;
+      case ObstacleSpec::Type::Capsule:
+        st = set.add_capsule(vec<S>(o.p, path), vec<S>(o.b, path), narrow<S>(o.r, path), S(0), idx);
+        break;
+      case ObstacleSpec::Type::Convex: {
+        std::vector<Vec3<S>> v;
+        for (const auto& p : o.vertices) v.push_back(vec<S>(p, path));
+        st = set.add_convex(v.data(), v.size(), S(0), idx);
+        break;
+      }
+    }
+    if (st != Status::Ok)
+      throw InputError(path, std::string("rejected by the obstacle set: ") + to_string(st));
+  }
+}
+
+template <class S>
+Json result_json(const ScenarioSpec& s, Status status, S delta, const S* per_link,
+                 std::size_t n_links, int limiting_link, int limiting_obstacle,
+                 std::uint32_t iterations, std::uint32_t support_calls, Json separation,
+                 std::int64_t ns) {
+  Json out = Json::object();
+  if (!s.id.is_null()) out["id"] = s.id;
+  out["status"] = to_string(status);
+  out["method"] = check_method_name(s.method);
+  out["scalar"] = s.scalar == ScalarType::Float ? "float" : "double";
+  const bool ok = status == Status::Ok;
+  out["delta"] = ok ? number(delta) : Json(0.0);  // any non-Ok status means delta = 0
+  Json pl = Json::array();
+  for (std::size_t i = 0; i < n_links; ++i) pl.push_back(ok ? number(per_link[i]) : Json(0.0));
+  out["per_link_delta"] = pl;
+  out["limiting_link"] = ok ? limiting_link : -1;
+  out["limiting_obstacle"] = ok ? limiting_obstacle : -1;
+  out["iterations"] = iterations;
+  out["support_calls"] = support_calls;
+  out["separation"] = ok ? separation : Json(0.0);
+  out["compute_ns"] = ns;
+  out["repeat"] = s.repeat;
+  return out;
+}
+
+template <class S>
+Json run_search_method(const ScenarioSpec& s) {
+  const DhChain<S, kMaxJoints> chain = cast_chain<S>(s.robot.chain);
+  const JointVector<S, kMaxJoints> q = to_joint_vector<S>(s.q);
+  const JointVector<S, kMaxJoints> qd = to_joint_vector<S>(s.qd_nominal);
+  auto set = std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>());
+  fill_obstacles(s, *set);
+  SearchConfig<S> cfg;
+  cfg.tolerance = narrow<S>(s.tolerance, "tolerance");
+  cfg.braking = braking_policy<S>(s);
+  cfg.method = s.method == CheckMethod::Sampled ? ZoneMethod::Sampled
+               : s.method == CheckMethod::Exact ? ZoneMethod::Exact
+                                                : ZoneMethod::Analytic;
+  std::unique_ptr<LibccdSampledCollider<S>> ccd;
+  if (s.method == CheckMethod::SampledLibccd) ccd = std::make_unique<LibccdSampledCollider<S>>(*set);
+
+  std::vector<std::int64_t> ns;
+  DeltaResult<S> r;
+  for (long long k = 0; k < s.repeat; ++k) {
+    if (ccd) ccd->reset_counters();
+    const Clock::time_point t0 = Clock::now();
+    r = ccd ? delta_search_with(chain, q, qd, *set, cfg, *ccd)
+            : delta_search(chain, q, qd, *set, cfg);
+    const Clock::time_point t1 = Clock::now();
+    ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+  }
+  std::uint32_t calls = r.support_calls;
+  if (ccd) calls += ccd->support_calls();  // libccd's support callbacks of the last run
+  return result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
+                        r.limiting_obstacle, r.iterations, calls, number(r.separation),
+                        median(ns));
+}
+
+template <class S>
+Json run_closed_form(const ScenarioSpec& s) {
+  const DhChain<S, kMaxJoints> chain = cast_chain<S>(s.robot.chain);
+  const JointVector<S, kMaxJoints> q = to_joint_vector<S>(s.q);
+  const JointVector<S, kMaxJoints> qd = to_joint_vector<S>(s.qd_nominal);
+  std::vector<Vec3<S>> points;
+  std::vector<Sphere<S>> spheres;
+  std::vector<int> input_index;  // closed-form index (points first, then spheres) -> input index
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    if (s.obstacles[i].type == ObstacleSpec::Type::Point) {
+      points.push_back(vec<S>(s.obstacles[i].p, index("obstacles", i)));
+      input_index.push_back(static_cast<int>(i));
+    }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    if (s.obstacles[i].type == ObstacleSpec::Type::Sphere) {
+      Sphere<S> sp;
+      sp.c = vec<S>(s.obstacles[i].p, index("obstacles", i));
+      sp.r = narrow<S>(s.obstacles[i].r, index("obstacles", i));
+      spheres.push_back(sp);
+      input_index.push_back(static_cast<int>(i));
+    }
+  ClosedFormObstacles<S> obs;
+  obs.points = points.data();
+  obs.n_points = points.size();
+  obs.spheres = spheres.data();
+  obs.n_spheres = spheres.size();
+  const BrakingPolicy<S> policy = braking_policy<S>(s);
+
+  std::vector<std::int64_t> ns;
+  ClosedFormResult<S> r;
+  for (long long k = 0; k < s.repeat; ++k) {
+    const Clock::time_point t0 = Clock::now();
+    r = ClosedFormResult<S>{};
+    WireModel<S, kMaxJoints> wire;
+    LinkState<S> links[kMaxJoints + 1];
+    std::size_t nl = 0;
+    BrakingLaw<S> law;
+    Status st = wire_model(chain, q, qd, wire);
+    if (st == Status::Ok) st = link_states(wire, links, nl);
+    if (st == Status::Ok) st = make_braking_law(policy, qd, chain.n_joints, law);
+    if (st == Status::Ok) r = closed_form_delta(links, nl, chain.clearance, obs, law);
+    else r.status = st;
+    const Clock::time_point t1 = Clock::now();
+    ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+  }
+  int lim = r.limiting_obstacle;
+  if (lim >= 0 && static_cast<std::size_t>(lim) < input_index.size()) lim = input_index[std::size_t(lim)];
+  Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link, lim,
+                            0, 0, Json(nullptr), median(ns));
+  out["delta_upper"] = r.status == Status::Ok ? number(r.delta_upper) : Json(0.0);
+  return out;
+}
+
+template <class S>
+Json run_typed(const ScenarioSpec& s) {
+  return s.method == CheckMethod::ClosedForm ? run_closed_form<S>(s) : run_search_method<S>(s);
+}
+
+}  // namespace
+
+Json run_check(const ScenarioSpec& s) {
+  return s.scalar == ScalarType::Float ? run_typed<float>(s) : run_typed<double>(s);
+}
+
+Json error_object(const std::string& message, const Json& id) {
+  Json out = Json::object();
+  if (!id.is_null()) out["id"] = id;
+  out["error"] = message;
+  return out;
+}
+
+}  // namespace dz::sim
