@@ -43,6 +43,13 @@ struct Quadratic {
   S operator()(S s) const { return a0 + s * (a1 + s * a2); }
 };
 
+// Contact tolerance (m): an obstacle within this distance of the link segment is in contact
+// (delta = 0 for a moving link). Equal to the GJK touch tolerance the search inflates by, so the
+// two implementations classify near-contact alike; rounding can otherwise place a point lying on
+// the link at 1e-17 m and, for a link moving perpendicular to itself, eq. (3) would hold there.
+template <class S>
+constexpr S contact_tolerance() { return sizeof(S) >= sizeof(double) ? S(1e-9) : S(1e-5); }
+
 namespace cf_detail {
 
 template <class S>
@@ -127,7 +134,7 @@ inline Status point_product_bound(const LinkState<S>& link, const Vec3<S>& r_o, 
   if (!is_finite(r_o)) return Status::NonFinite;
   S d2 = S(0);
   (void)cf_detail::segment_closest(link.r_a, link.r_b, r_o, d2);
-  if (!(d2 > S(0))) { K_out = S(0); return Status::Ok; }
+  if (!(std::sqrt(d2) > contact_tolerance<S>())) { K_out = S(0); return Status::Ok; }
   const Vec3<S> r_oa = r_o - link.r_a, r_ba = link.r_b - link.r_a, v_ba = link.v_b - link.v_a;
   Quadratic<S> P, Q;
   P.a0 = r_oa.squaredNorm(); P.a1 = S(-2) * r_oa.dot(r_ba); P.a2 = r_ba.squaredNorm();
@@ -153,7 +160,7 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   if (ss != Status::Ok) return ss;
   S d2 = S(0);
   (void)cf_detail::segment_closest(link.r_a, link.r_b, sph.c, d2);
-  if (!(std::sqrt(d2) > sph.r)) { K_lo = S(0); K_hi = S(0); return Status::Ok; }
+  if (!(std::sqrt(d2) > sph.r + contact_tolerance<S>())) { K_lo = S(0); K_hi = S(0); return Status::Ok; }
   const Vec3<S> w_a = sph.c - link.r_a, r_ba = link.r_b - link.r_a, v_ba = link.v_b - link.v_a;
   const S rho = sph.r;
   Quadratic<S> A, Q;
@@ -282,6 +289,13 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   if (bs != Status::Ok) return bs;
   const Status ls = link.validate();
   if (ls != Status::Ok) return ls;
+  for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes (fail safe first)
+    if (!is_finite(obs.points[i])) return Status::NonFinite;
+  }
+  for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
+    const Status ss = obs.spheres[i].validate();
+    if (ss != Status::Ok) return ss;
+  }
   limiting = -1;
   // A link at rest stays at rest for every delta (v = delta v_n = 0): it cannot violate eq. (1)
   // and delta cannot change anything about it, so it does not limit delta (even on contact).
@@ -304,7 +318,7 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
     if (lo < K_lo) { K_lo = lo; limiting = int(obs.n_points + i); }
     K_hi = std::fmin(K_hi, hi);
   }
-  if (!(d_min > S(0)) || K_lo == S(0)) {  // contact: never safe
+  if (!(d_min > contact_tolerance<S>()) || K_lo == S(0)) {  // contact: never safe
     delta_lo = S(0); delta_hi = S(0);
     return Status::Ok;
   }
