@@ -47,6 +47,14 @@ struct BrakingPolicy {
     }
     return Status::Ok;
   }
+  // validate() plus: an Adaptive policy must have Tr > 0, so that T_b never reaches 0 (eq. 14
+  // alone gives T_b = 0 at rest). The firmware uses this; Tr = 0 is accepted by validate() only
+  // so that the simulator can reproduce the paper's eq. 14 literally.
+  Status validate_strict() const {
+    const Status st = validate();
+    if (st != Status::Ok) return st;
+    return (mode == Adaptive && !(Tr > S(0))) ? Status::OutOfRange : Status::Ok;
+  }
 };
 
 // T_b(delta) = c0 + c1 delta for qd = delta * qd_n (see the header comment).

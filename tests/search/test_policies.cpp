@@ -92,6 +92,16 @@ TEST(Braking, RejectsBadInputs) {
   EXPECT_EQ(braking_time(a, huge, 6, Tb), Status::NonFinite);  // overflow
 }
 
+TEST(Braking, StrictValidationNeedsReactionTime) {
+  EXPECT_EQ(comau_adaptive(0.0).validate(), Status::Ok);          // paper's eq. 14 (simulator)
+  EXPECT_EQ(comau_adaptive(0.0).validate_strict(), Status::OutOfRange);  // firmware
+  EXPECT_EQ(comau_adaptive(0.02).validate_strict(), Status::Ok);
+  BrakingPolicy<double> c;
+  EXPECT_EQ(c.validate_strict(), Status::Ok);
+  c.Tb = kNaN;
+  EXPECT_EQ(c.validate_strict(), Status::NonFinite);
+}
+
 TEST(Braking, ZoneScaleIsHalfDeltaTbAndMonotone) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-3.0, 3.0), T(0.0, 0.2);
