@@ -32,6 +32,9 @@ struct GjkResult {
   S lower_bound{0};  // certified lower bound of the true distance (>= 0) when Separated
   Vec3<S> witness_a{Vec3<S>::Zero()};  // closest points when Separated (gjk_distance)
   Vec3<S> witness_b{Vec3<S>::Zero()};
+  // When Separated: the certifying axis n (unnormalised, from A towards B):
+  // -h_A(n/|n|) - h_B(-n/|n|) >= lower_bound, i.e. a separating plane (up to rounding).
+  Vec3<S> axis{Vec3<S>::Zero()};
   std::uint32_t iterations{0};
   std::uint32_t support_calls{0};  // calls of A.support plus calls of B.support (work counter)
   bool collides() const { return status != GjkStatus::Separated; }  // CapReached/Degenerate too
@@ -139,6 +142,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
       res.status = GjkStatus::Separated;
       res.distance = vw / vn;
       res.lower_bound = res.distance;
+      res.axis = -v;
       if (s.n > 0) {
         witnesses(s, res);
       } else {
@@ -152,6 +156,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
       res.status = GjkStatus::Separated;
       res.distance = vn;
       res.lower_bound = vw > S(0) ? vw / vn : S(0);
+      res.axis = -v;
       witnesses(s, res);
       return res;
     }
@@ -178,6 +183,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
         res.status = GjkStatus::Separated;
         res.lower_bound = lb > S(0) ? lb : S(0);
         res.distance = Intersect ? res.lower_bound : std::sqrt(sub.vv);
+        res.axis = -v;
         witnesses(s, res);
         return res;
       }

@@ -1,1 +1,5 @@
 dz_add_test(test_gjk test_gjk.cpp)
+# Cross-check against libccd: the adapter source is compiled in directly so that this test
+# does not depend on the rest of dz_sim.
+dz_add_test(test_gjk_crosscheck test_gjk_crosscheck.cpp ${PROJECT_SOURCE_DIR}/sim/lib/ccd_adapter.cpp)
+target_link_libraries(test_gjk_crosscheck PRIVATE PkgConfig::CCD)
