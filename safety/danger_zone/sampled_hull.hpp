@@ -1,9 +1,10 @@
 // Representation (b): the paper's sampled convex hull (Algorithm 1 with CONVEX = true), made
 // conservative. Vertices sample the two spherical caps of the round cone conv(B_a U B_b); each
 // cap extends to its tangency circle (latitude phi, sin(phi) = (R_a - R_b)/L), so cap a + cone
-// band + cap b is a closed polytope with a fixed UV topology (uv_topology.hpp). The sample
-// radii are pushed outwards by the circumscription factor rho = 1/(cos(dlat/2) + cos(dlon/2) - 1)
-// so that conv(vertices) CONTAINS conv(B_a U B_b) (proof: docs/geometry.md, section (b)).
+// band + cap b is a closed convex polytope with a fixed UV topology (uv_topology.hpp). The
+// sample radii are pushed outwards by eps_c = max over caps of (rho - 1) R, with the
+// circumscription factor rho = 1/(cos(dlat/2) + cos(dlon/2) - 1), so that conv(vertices)
+// CONTAINS conv(B_a U B_b) (proof: docs/geometry.md, section 3).
 // Degenerate cases: one ball containing the other (all samples on the bigger ball), L = 0
 // (a single ball), R = 0 (samples collapse onto o_a / o_b: the zone is the segment).
 #pragma once
@@ -115,9 +116,16 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   rho_a_ = S(1) / ca_bound;
   rho_b_ = S(1) / cb_bound;
   const S ulps = kHullRoundingUlps<S> * eps<S>();
-  // Sample radius: rho R (1 + ulps) + ulps * (|c| + R); exactly the centre when R = 0.
-  const S ra = Ra > S(0) ? rho_a_ * Ra * (S(1) + ulps) + ulps * scale : S(0);
-  const S rb = Rb > S(0) ? rho_b_ * Rb * (S(1) + ulps) + ulps * scale : S(0);
+  // Additive inflation eps_c = max((rho_a - 1) R_a, (rho_b - 1) R_b): the samples lie ON the round
+  // cone of radii R + eps_c, which has the same tangency latitude phi, so the polytope is an
+  // inscribed, convex polytope of it, and it contains the original cone (docs section 3).
+  // Exactly the centres when R_a = R_b = 0.
+  const bool any_r = Ra > S(0) || Rb > S(0);
+  const S infl = any_r ? std::fmax((rho_a_ - S(1)) * Ra, (rho_b_ - S(1)) * Rb) * (S(1) + ulps) +
+                             ulps * scale
+                       : S(0);
+  const S ra = Ra + infl;
+  const S rb = Rb + infl;
 
   Vec3<S> radial[Sectors];
   for (std::size_t j = 0; j < Sectors; ++j) {  // bound: Sectors
@@ -143,9 +151,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
     rmax = std::fmax(rmax, (vertex[i] - center_).norm());
   }
   bsphere_ = {center_, rmax * (S(1) + ulps)};
-  const bool exact_points = !(ra > S(0)) && !(rb > S(0)) && !(extra > S(0));
-  outward_ = std::fmax((rho_a_ - S(1)) * Ra, (rho_b_ - S(1)) * Rb) + extra +
-             (exact_points ? S(0) : S(2) * ulps * scale);  // R = 0: vertices are o_a, o_b
+  outward_ = infl + extra + (any_r ? ulps * scale : S(0));  // R = 0: vertices are o_a, o_b
   for (std::size_t i = 0; i < kVertices; ++i) {  // bound: kVertices
     if (!is_finite(vertex[i])) return Status::NonFinite;
   }

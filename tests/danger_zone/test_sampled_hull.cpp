@@ -101,7 +101,28 @@ void containment_study(int n_states, std::uint64_t seed) {
         ASSERT_LE(d.dot(x), dzt::support_value(h, d) + tol) << "(b) state " << i;
       }
     }
-    // (3) bounding sphere and centre.
+    // (3) every 10th state: the triangle list is the facet list of a CONVEX polytope (all
+    //     vertices behind every face plane), and points on the exact zone pass the half-space
+    //     test against every face plane.
+    if (i % 10 == 0) {
+      V3 on_zone[16];
+      for (int k = 0; k < 16; ++k) {
+        const double sk = k / 15.0;
+        on_zone[k] = dzt::o_s(c, sk) + dzt::R_s(c, sk) * dzt::rand_unit(g);
+      }
+      const auto& tri = Hull::triangles();
+      for (std::size_t f = 0; f < Hull::kTriangles; ++f) {
+        const V3 a = h.vertex[tri[f][0]], b = h.vertex[tri[f][1]], e = h.vertex[tri[f][2]];
+        V3 nf = (b - a).cross(e - a);
+        const double nl = nf.norm();
+        if (nl <= 1e-14 * scale * scale) continue;  // collapsed (R = 0) face
+        nf /= nl;
+        for (std::size_t v = 0; v < Hull::kVertices; ++v)
+          ASSERT_LE(nf.dot(h.vertex[v] - a), 1e-9 * scale) << "reflex edge, state " << i;
+        for (const V3& x : on_zone) ASSERT_LE(nf.dot(x - a), tol) << "half-space, state " << i;
+      }
+    }
+    // (4) bounding sphere and centre.
     const auto bs = h.bounding_sphere();
     for (std::size_t v = 0; v < Hull::kVertices; ++v)
       ASSERT_LE((h.vertex[v] - bs.c).norm(), bs.r + tol);
@@ -139,21 +160,23 @@ TEST(SampledHull, CircumscriptionFactorValues) {
               dz::SampledHull200<double>::worst_case_rho());
 }
 
-// Tangency latitude: with R_a > R_b the hull touches ball a beyond its equator, and the
-// polytope must reach the tangency circle. The support in a direction normal to the cone
-// mantle must be >= the exact one (a hemisphere-only sampling fails this).
+// Tangency latitude: with R_a > R_b the hull touches ball a beyond its equator (latitude phi,
+// sin(phi) = 0.7 here), and cap a must reach the tangency circle: a sweep of all latitudes,
+// in particular those between the equator and phi (which hemispherical caps miss).
 TEST(SampledHull, CapsExtendToTheTangencyCircle) {
   dz::DangerZone<double> z;
   z.o_b = V3(0, 0, 1);
   z.R_a = 0.8;
   z.R_b = 0.1;
-  const double sphi = (z.R_a - z.R_b) / 1.0, cphi = std::sqrt(1 - sphi * sphi);
   dz::SampledHull200<double> h;
   ASSERT_EQ(h.build(z), dz::Status::Ok);
-  for (int j = 0; j < 360; ++j) {
-    const double th = j * dz::kPi<double> / 180.0;
-    const V3 u(cphi * std::cos(th), cphi * std::sin(th), sphi);  // normal of the cone band
-    EXPECT_GE(dzt::support_value(h, u), dzt::h_round_cone(z, u) - 1e-14);
+  for (int i = -90; i <= 90; ++i) {
+    const double lat = i * dz::kPi<double> / 180.0;
+    for (int j = 0; j < 360; j += 3) {
+      const double th = j * dz::kPi<double> / 180.0;
+      const V3 u(std::cos(lat) * std::cos(th), std::cos(lat) * std::sin(th), std::sin(lat));
+      ASSERT_GE(dzt::support_value(h, u), dzt::h_round_cone(z, u) - 1e-14) << i << " " << j;
+    }
   }
 }
 
