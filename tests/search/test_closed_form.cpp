@@ -14,6 +14,11 @@ namespace dz {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+#ifdef NDEBUG
+constexpr int kRandomTrials = 20000;
+#else
+constexpr int kRandomTrials = 4000;  // Debug builds: a fifth
+#endif
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 LinkState<double> translating_link() {  // (0,0,0)-(1,0,0) moving with (0,1,0)
@@ -189,7 +194,7 @@ TEST(ClosedForm, PointMatchesBruteForce) {
   std::mt19937 rng(2024);
   int constrained = 0;
   double worst_above = 0, worst_below = 0;
-  for (int t = 0; t < 20000; ++t) {
+  for (int t = 0; t < kRandomTrials; ++t) {
     const LinkState<double> l = bf::rand_link(rng);
     const Vec3<double> p = bf::near_point(rng, l, 0.6);
     const BrakingLaw<double> law = bf::rand_law(rng);
@@ -208,9 +213,9 @@ TEST(ClosedForm, PointMatchesBruteForce) {
       ASSERT_LE(K, Kb * (1 + 1e-12) + 1e-15);
     }
   }
-  std::printf("point: constrained %d/20000, worst above %.3g, worst below %.3g\n", constrained,
+  std::printf("point: constrained %d/%d, worst above %.3g, worst below %.3g\n", constrained, kRandomTrials,
               worst_above, worst_below);
-  EXPECT_GT(constrained, 5000);  // not vacuous
+  EXPECT_GT(constrained, kRandomTrials / 4);  // not vacuous
 }
 
 // Sphere: conservative (never above brute force) and the bracket [lo, hi] contains it.
@@ -219,7 +224,7 @@ TEST(ClosedForm, SphereIsConservativeWithSmallGap) {
   std::uniform_real_distribution<double> P(0.0, 1.0);
   int constrained = 0;
   double worst_gap = 0, worst_above = 0;
-  for (int t = 0; t < 20000; ++t) {
+  for (int t = 0; t < kRandomTrials; ++t) {
     const LinkState<double> l = bf::rand_link(rng);
     Sphere<double> s;
     s.c = bf::near_point(rng, l, 0.8);
@@ -247,9 +252,9 @@ TEST(ClosedForm, SphereIsConservativeWithSmallGap) {
     ASSERT_GE(dh, db - 1e-9);
     ASSERT_LE(db - d, 1e-6) << "trial " << t;  // documented gap (docs/closed-form.md)
   }
-  std::printf("sphere: constrained %d/20000, worst above %.3g, worst gap below %.3g\n", constrained,
+  std::printf("sphere: constrained %d/%d, worst above %.3g, worst gap below %.3g\n", constrained, kRandomTrials,
               worst_above, worst_gap);
-  EXPECT_GT(constrained, 5000);
+  EXPECT_GT(constrained, kRandomTrials / 4);
 }
 
 // Whole robot: min over links, limiting link/obstacle reported; float close to double.

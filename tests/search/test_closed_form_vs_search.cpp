@@ -94,7 +94,11 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
   std::mt19937 rng(777);
   int constrained = 0;
   double worst_exact_gap = 0, worst_exact_above = -1, worst_an_above = -1, worst_an_hull = 0;
+#ifdef NDEBUG
   const int kTrials = 600;
+#else
+  const int kTrials = 120;  // Debug builds
+#endif
   for (int t = 0; t < kTrials; ++t) {
     Scene s;
     make_scene(rng, s);

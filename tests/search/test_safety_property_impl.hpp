@@ -19,6 +19,7 @@
 
 #include "safety/kinematics/presets.hpp"
 #include "safety/search/clearance.hpp"
+#include "safety/search/closed_form.hpp"
 #include "safety/search/delta_search.hpp"
 
 namespace dz_safety_prop {
@@ -120,8 +121,62 @@ inline DhChain<double, kMaxJoints> random_chain(std::mt19937& rng) {
 
 struct ShardStats {
   long scenarios = 0, constrained = 0, zero = 0, one = 0, checks = 0, violations = 0, errors = 0;
+  long cf_scenarios = 0, cf_checks = 0, cf_violations = 0, cf_exceeded = 0;  // closed form
   double worst = 1e300;  // smallest (obstacle distance - R_s) seen over all checks (m)
 };
+
+// The property at one delta: ball check (exact worst surface point, T_b* with the true beta*)
+// and condition (15) at sampled surface points for thick links.
+inline void check_delta(const LinkState<double>* links, std::size_t nl, const double* clearance,
+                        const Obs* obs, int n_obs, const BrakingLaw<double>& law, double delta,
+                        double slack, long& checks, long& violations, double& worst) {
+  if (!(delta > 0)) return;  // a stop is always safe
+  const double Tb = law.Tb(delta);
+  constexpr int kS = 96;  // link samples
+  for (std::size_t i = 0; i < nl; ++i) {
+    const LinkState<double>& l = links[i];
+    if (l.v_a.squaredNorm() == 0 && l.v_b.squaredNorm() == 0) continue;  // at rest for all delta
+    const double Delta = clearance[i];
+    double d_min = 1e300;
+    for (int j = 0; j < n_obs; ++j) {
+      const Obs& o = obs[j];
+      d_min = std::fmin(d_min, seg_seg_dist(l.r_a, l.r_b, o.a, o.b) - o.r - o.margin);
+    }
+    double beta = 1;
+    ASSERT_EQ(beta_star(Delta, d_min, beta), Status::Ok);
+    if (!(beta > 0)) {  // inside the clearance: a moving link must rest
+      ++checks;
+      ++violations;
+      continue;
+    }
+    const double k = 0.5 * delta * Tb / beta;  // eqs. 10-12 with T_b* (eq. 18)
+    for (int si = 0; si <= kS; ++si) {
+      const double s = double(si) / kS;
+      const Vec3<double> rs = l.r(s), vn = l.v(s);
+      const Vec3<double> o_s = rs + k * vn;
+      const double R_s = k * vn.norm();
+      for (int j = 0; j < n_obs; ++j) {
+        const Obs& o = obs[j];
+        if (R_s > 0) {
+          ++checks;
+          const double m = obs_dist(o, o_s) - R_s;
+          worst = std::fmin(worst, m);
+          if (m < -slack * (1 + R_s)) ++violations;
+        }
+        if (Delta > 0 && si % 4 == 0) {  // condition (15) directly at surface points
+          Vec3<double> pts[20];
+          const int np = surface_points(o, rs, vn, pts);
+          for (int p = 0; p < np; ++p) {
+            ++checks;
+            const Vec3<double> r_os = pts[p] - rs;
+            const double d = r_os.norm(), gap = std::fmax(0.0, d - Delta);
+            if (Tb * r_os.dot(delta * vn) > d * gap + slack * (1 + d)) ++violations;
+          }
+        }
+      }
+    }
+  }
+}
 
 template <class S>
 void run_scenario(std::mt19937& rng, ShardStats& st) {
@@ -214,8 +269,7 @@ void run_scenario(std::mt19937& rng, ShardStats& st) {
 #define DZ_SAFETY_PROP_MUTATE 1.0  // > 1 only to prove the check can fail (not in CI)
 #endif
   const double delta = std::fmin(1.0, double(r.delta) * DZ_SAFETY_PROP_MUTATE);
-  if (delta <= 0) { ++st.zero; return; }  // a stop is always safe
-  if (delta >= 1) ++st.one; else ++st.constrained;
+  if (delta <= 0) ++st.zero; else if (delta >= 1) ++st.one; else ++st.constrained;
 
   // Braking time at delta, in double from the S policy.
   BrakingPolicy<double> bp;
@@ -228,51 +282,30 @@ void run_scenario(std::mt19937& rng, ShardStats& st) {
   const JointVector<double, kMaxJoints> qdd = qds.template cast<double>();
   BrakingLaw<double> law;
   ASSERT_EQ(make_braking_law(bp, qdd, cd.n_joints, law), Status::Ok);
-  const double Tb = law.Tb(delta);
   const double slack = std::is_same<S, float>::value ? 2e-5 : 1e-9;
-  constexpr int kS = 96;  // link samples
-  for (std::size_t i = 0; i < nl; ++i) {
-    const LinkState<double>& l = links[i];
-    if (l.v_a.squaredNorm() == 0 && l.v_b.squaredNorm() == 0) continue;  // at rest for all delta
-    const double Delta = double(cs.clearance[i]);
-    double d_min = 1e300;
+  double clear_d[kMaxJoints + 1];
+  for (std::size_t i = 0; i <= kMaxJoints; ++i) clear_d[i] = double(cs.clearance[i]);
+  check_delta(links, nl, clear_d, obs, n_obs, law, delta, slack, st.checks, st.violations,
+              st.worst);
+  // The closed form (points and spheres only) must satisfy the same property, and the search
+  // must never exceed its upper end (double only: the oracle is the double reference).
+  bool has_capsule = false;
+  for (int j = 0; j < n_obs; ++j) has_capsule = has_capsule || obs[j].kind == 2;
+  if (std::is_same<S, double>::value && !has_capsule) {
+    Vec3<double> pts[200];
+    Sphere<double> sph[200];
+    std::size_t np = 0, ns = 0;
     for (int j = 0; j < n_obs; ++j) {
-      const Obs& o = obs[j];
-      d_min = std::fmin(d_min, seg_seg_dist(l.r_a, l.r_b, o.a, o.b) - o.r - o.margin);
+      const double R = obs[j].r + obs[j].margin;
+      if (R == 0) pts[np++] = obs[j].a; else sph[ns++] = Sphere<double>{obs[j].a, R};
     }
-    double beta = 1;
-    ASSERT_EQ(beta_star(Delta, d_min, beta), Status::Ok);
-    if (!(beta > 0)) {  // inside the clearance: a moving link must rest
-      ++st.checks;
-      if (delta > 0) ++st.violations;
-      continue;
-    }
-    const double k = 0.5 * delta * Tb / beta;  // eqs. 10-12 with T_b* (eq. 18)
-    for (int si = 0; si <= kS; ++si) {
-      const double s = double(si) / kS;
-      const Vec3<double> rs = l.r(s), vn = l.v(s);
-      const Vec3<double> o_s = rs + k * vn;
-      const double R_s = k * vn.norm();
-      for (int j = 0; j < n_obs; ++j) {
-        const Obs& o = obs[j];
-        if (R_s > 0) {
-          ++st.checks;
-          const double m = obs_dist(o, o_s) - R_s;
-          st.worst = std::fmin(st.worst, m);
-          if (m < -slack * (1 + R_s)) ++st.violations;
-        }
-        if (Delta > 0 && si % 4 == 0) {  // condition (15) directly at surface points
-          Vec3<double> pts[20];
-          const int np = surface_points(o, rs, vn, pts);
-          for (int p = 0; p < np; ++p) {
-            ++st.checks;
-            const Vec3<double> r_os = pts[p] - rs;
-            const double d = r_os.norm(), gap = std::fmax(0.0, d - Delta);
-            if (Tb * r_os.dot(delta * vn) > d * gap + slack * (1 + d)) ++st.violations;
-          }
-        }
-      }
-    }
+    const ClosedFormResult<double> cf =
+        closed_form_delta(links, nl, clear_d, ClosedFormObstacles<double>{pts, np, sph, ns}, law);
+    ++st.cf_scenarios;
+    if (cf.status != Status::Ok) { ++st.errors; return; }
+    if (double(r.delta) > cf.delta_upper + 1e-9) ++st.cf_exceeded;
+    check_delta(links, nl, clear_d, obs, n_obs, law, cf.delta, slack, st.cf_checks,
+                st.cf_violations, st.worst);
   }
 }
 
@@ -287,6 +320,13 @@ inline void run_shard(unsigned seed, int n_double, int n_float) {
                 "checks %ld, violations %ld, worst margin %.3g m\n",
                 k == 0 ? "double" : "float", s.scenarios, s.constrained, s.zero, s.one, s.errors,
                 s.checks, s.violations, s.worst);
+    if (k == 0) {
+      std::printf("closed form: scenarios %ld, checks %ld, violations %ld, search above its "
+                  "upper end %ld\n", s.cf_scenarios, s.cf_checks, s.cf_violations, s.cf_exceeded);
+      EXPECT_EQ(s.cf_violations, 0);
+      EXPECT_EQ(s.cf_exceeded, 0);
+      EXPECT_GT(s.cf_scenarios, s.scenarios / 10);
+    }
     EXPECT_EQ(s.violations, 0);
     EXPECT_EQ(s.errors, 0);
     EXPECT_GT(s.constrained, s.scenarios / 10);  // not vacuous
