@@ -19,6 +19,9 @@
 namespace dz {
 
 enum class ZoneMethod : std::uint8_t { Analytic, Sampled, Exact };
+// Narrow phase of the round-cone methods (Analytic, Exact) against points/spheres/capsules:
+// Gjk (own GJK, default) or ClosedForm (swept_distance.hpp, exact O(1)); other shapes use GJK.
+enum class NarrowPhase : std::uint8_t { Gjk, ClosedForm };
 
 template <class S>
 struct SearchConfig {
@@ -29,6 +32,7 @@ struct SearchConfig {
   // true: every per_link_delta is its own bisection result. false: link i starts its search at
   // the current min (fewer GJK calls; per_link_delta[i] is then a verified lower bound >= delta).
   bool exact_per_link{true};
+  NarrowPhase narrow{NarrowPhase::Gjk};
 };
 
 template <class S>
@@ -133,6 +137,8 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   if (!(cfg.tolerance > S(0) && cfg.tolerance < S(1))) return fail(Status::OutOfRange);
   if (cfg.method != ZoneMethod::Analytic && cfg.method != ZoneMethod::Sampled &&
       cfg.method != ZoneMethod::Exact)
+    return fail(Status::InvalidArgument);
+  if (cfg.narrow != NarrowPhase::Gjk && cfg.narrow != NarrowPhase::ClosedForm)
     return fail(Status::InvalidArgument);
   Status st = set.validate();
   if (st != Status::Ok) return fail(st);
@@ -260,6 +266,7 @@ DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>&
   switch (cfg.method) {
     case ZoneMethod::Analytic: {
       AnalyticZone<S> z;
+      z.closed_form = cfg.narrow == NarrowPhase::ClosedForm;
       return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
     }
     case ZoneMethod::Sampled: {
@@ -268,6 +275,7 @@ DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>&
     }
     case ZoneMethod::Exact: {
       ExactZone<S> z;
+      z.closed_form = cfg.narrow == NarrowPhase::ClosedForm;
       return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
     }
   }

@@ -15,6 +15,7 @@
 #include "safety/danger_zone/sampled_hull.hpp"
 #include "safety/gjk/gjk.hpp"
 #include "safety/search/obstacle_set.hpp"
+#include "safety/search/swept_distance.hpp"
 
 namespace dz {
 
@@ -66,6 +67,39 @@ inline S gjk_separation(const GjkResult<S>& g) {
   return (g.status == GjkStatus::Separated && g.lower_bound > S(0)) ? g.lower_bound : S(0);
 }
 
+// Narrow phase of one round cone vs obstacle j: closed form for swept kinds when enabled
+// (counted as 2 support-call units so the WCET formula still bounds it), else GJK.
+template <class S>
+inline bool is_swept(const ObstacleShape<S>& s) {
+  return s.kind == ObstacleKind::Point || s.kind == ObstacleKind::Sphere ||
+         s.kind == ObstacleKind::Capsule;
+}
+template <class S>
+inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
+                          bool closed_form, std::uint32_t& calls) {
+  const ObstacleShape<S>& s = set.shape(j);
+  if (closed_form && is_swept(s)) {
+    calls += 2;
+    return !(round_cone_capsule_gap(z, s.a, s.b, s.radius) > round_cone_capsule_slack(z, s.a, s.b, s.radius));
+  }
+  const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
+  calls += g.support_calls;
+  return gjk_collides(g);
+}
+template <class S>
+inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
+                       bool closed_form, std::uint32_t& calls) {
+  const ObstacleShape<S>& s = set.shape(j);
+  if (closed_form && is_swept(s)) {
+    calls += 2;
+    const S g = round_cone_capsule_gap(z, s.a, s.b, s.radius) - round_cone_capsule_slack(z, s.a, s.b, s.radius);
+    return g > S(0) ? g : S(0);
+  }
+  const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j});
+  calls += g.support_calls;
+  return gjk_separation(g);
+}
+
 // Zone of one (sub-)link at scale k; NonFinite if it overflows (callers treat as collision).
 template <class S>
 inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
@@ -84,6 +118,7 @@ struct AnalyticZone {
   static constexpr std::uint32_t kPieces = 1;
   DangerZone<S> z{};
   S rho{0};  // broad capsule [o_a, o_b] radius
+  bool closed_form{false};  // NarrowPhase::ClosedForm for swept obstacles
 
   Status prepare(const LinkState<S>& l, S k) {
     const Status st = search_detail::scaled_zone(l, k, z);
@@ -97,14 +132,10 @@ struct AnalyticZone {
     return search_detail::capsule_sphere_gap(z.o_a, z.o_b, rho, b);
   }
   bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
-    const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
-    calls += g.support_calls;
-    return search_detail::gjk_collides(g);
+    return search_detail::cone_collides(z, set, j, closed_form, calls);
   }
   S distance(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
-    const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j});
-    calls += g.support_calls;
-    return search_detail::gjk_separation(g);
+    return search_detail::cone_distance(z, set, j, closed_form, calls);
   }
 };
 
@@ -160,6 +191,7 @@ struct ExactZone {
   S piece_rho[kExactPieces]{};
   DangerZone<S> whole{};
   S rho{0};
+  bool closed_form{false};
 
   Status prepare(const LinkState<S>& l, S k) {
     Status st = search_detail::scaled_zone(l, k, whole);
@@ -193,9 +225,7 @@ struct ExactZone {
     for (std::size_t i = 0; i < kExactPieces; ++i) {  // bound: kExactPieces
       if (!search_detail::capsule_may_touch_sphere(piece[i].o_a, piece[i].o_b, piece_rho[i], bs))
         continue;
-      const GjkResult<S> g = gjk_intersect<S>(piece[i], ObstacleView<S>{&set, j});
-      calls += g.support_calls;
-      if (search_detail::gjk_collides(g)) return true;
+      if (search_detail::cone_collides(piece[i], set, j, closed_form, calls)) return true;
     }
     return false;
   }
@@ -205,9 +235,7 @@ struct ExactZone {
     for (std::size_t i = 0; i < kExactPieces; ++i) {  // bound: kExactPieces
       if (search_detail::capsule_sphere_gap(piece[i].o_a, piece[i].o_b, piece_rho[i], bs) >= best)
         continue;
-      const GjkResult<S> g = gjk_distance<S>(piece[i], ObstacleView<S>{&set, j});
-      calls += g.support_calls;
-      best = std::fmin(best, search_detail::gjk_separation(g));
+      best = std::fmin(best, search_detail::cone_distance(piece[i], set, j, closed_form, calls));
       if (!(best > S(0))) return S(0);
     }
     return best;

@@ -1,0 +1,104 @@
+// Closed-form distance between an analytic danger zone (round cone) and a swept-sphere obstacle
+// (point, sphere, capsule): an exact, O(1) alternative narrow phase to GJK for those shapes.
+// The round cone conv(B(o_a,R_a) U B(o_b,R_b)) equals U_l B(o_a + l a, R_a + l c), a = o_b - o_a,
+// c = R_b - R_a (the convex hull of two convex sets is U_l (l A + (1-l) B)), and the capsule is
+// U_t B(c_a + t b, r). So dist = min_{l,t in [0,1]} f(l,t) - r with the CONVEX function
+//   f(l, t) = |p + l a - t b| - R_a - l c,   p = o_a - c_a.
+// Its minimum lies on an edge (t = 0, 1 or l = 0, 1) or at the interior stationary point, which is
+// the minimum over l of the t-reduced problem (projection orthogonal to b). Every 1-D problem
+// min_l |p + l a| - c l is solved exactly from its candidates {0, 1, kink, stationary roots}.
+// Every candidate value is f at a feasible point, so rounding can only lift the result by the
+// rounding of one evaluation; callers add kSweptSlack-scaled slack (collision when <= slack).
+// Status: an optional narrow phase (SearchConfig::narrow = NarrowPhase::ClosedForm); cross-checked
+// against GJK and brute force in tests/search/test_delta_search_swept.cpp.
+#pragma once
+#include <cmath>
+#include <limits>
+
+#include "safety/core/vec.hpp"
+#include "safety/danger_zone/danger_zone.hpp"
+
+namespace dz {
+namespace swept_detail {
+
+template <class S>
+struct Min1 {
+  S value;
+  S arg;
+};
+
+// min over l in [0,1] of g(l) = |p + l a| - c l  (exact up to rounding; g is convex).
+template <class S>
+inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
+  Min1<S> best{p.norm(), S(0)};
+  auto eval = [&](S l) {
+    if (!(l >= S(0) && l <= S(1))) return;  // NaN-safe
+    const S g = (p + l * a).norm() - c * l;
+    if (g < best.value) best = Min1<S>{g, l};
+  };
+  eval(S(1));
+  const S aa = a.squaredNorm();
+  if (aa > S(0)) {
+    const S l0 = -p.dot(a) / aa;  // closest axis point to the origin (the kink when q = 0)
+    eval(l0);
+    const S k2 = aa - c * c;      // g'(l) = q.a/|q| - c has a root only if |c| < |a|
+    if (k2 > S(0)) {
+      const Vec3<S> perp = p + l0 * a;  // component of p orthogonal to a
+      const S h = std::fabs(c) * perp.norm() / (std::sqrt(aa) * std::sqrt(k2));
+      eval(l0 + h);
+      eval(l0 - h);
+    }
+  }
+  return best;
+}
+
+// Distance from point x to segment [a, a + b].
+template <class S>
+inline S point_segment(const Vec3<S>& x, const Vec3<S>& a, const Vec3<S>& b) {
+  const S bb = b.squaredNorm();
+  S t = bb > S(0) ? (x - a).dot(b) / bb : S(0);
+  t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);
+  return (x - a - t * b).norm();
+}
+
+}  // namespace swept_detail
+
+// Signed gap (>= -something when overlapping) between round cone z and capsule [ca, cb] radius r:
+// min over the zone and the capsule of (distance between the balls' surfaces). Non-finite -> -inf.
+template <class S>
+inline S round_cone_capsule_gap(const DangerZone<S>& z, const Vec3<S>& ca, const Vec3<S>& cb, S r) {
+  using swept_detail::min_norm_minus_linear;
+  if (!is_finite(z.o_a) || !is_finite(z.o_b) || !is_finite(z.R_a) || !is_finite(z.R_b) ||
+      !is_finite(ca) || !is_finite(cb) || !is_finite(r))
+    return -std::numeric_limits<S>::infinity();  // fail safe: collision (fmin would drop NaN)
+  const Vec3<S> p = z.o_a - ca;
+  const Vec3<S> a = z.o_b - z.o_a;
+  const Vec3<S> b = cb - ca;
+  const S c = z.R_b - z.R_a;
+  S f = min_norm_minus_linear(p, a, c).value;          // t = 0
+  f = std::fmin(f, min_norm_minus_linear(Vec3<S>(p - b), a, c).value);  // t = 1
+  f = std::fmin(f, swept_detail::point_segment(z.o_a, ca, b));          // l = 0
+  f = std::fmin(f, swept_detail::point_segment(z.o_b, ca, b) - c);      // l = 1
+  const S bb = b.squaredNorm();
+  if (bb > S(0)) {  // interior: t eliminated by projecting orthogonally to b
+    const Vec3<S> pp = p - (p.dot(b) / bb) * b;
+    const Vec3<S> ap = a - (a.dot(b) / bb) * b;
+    const swept_detail::Min1<S> m = min_norm_minus_linear(pp, ap, c);
+    S t = (p + m.arg * a).dot(b) / bb;
+    t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);  // feasible point: value is an upper bound
+    f = std::fmin(f, (p + m.arg * a - t * b).norm() - c * m.arg);
+  }
+  const S gap = f - z.R_a - r;
+  return (std::isnan(f) || std::isnan(gap)) ? -std::numeric_limits<S>::infinity() : gap;
+}
+
+// Rounding slack of the evaluation: collision is declared when gap <= slack (conservative).
+template <class S>
+inline S round_cone_capsule_slack(const DangerZone<S>& z, const Vec3<S>& ca, const Vec3<S>& cb, S r) {
+  const S scale = S(1) + z.o_a.template lpNorm<Eigen::Infinity>() +
+                  z.o_b.template lpNorm<Eigen::Infinity>() + ca.template lpNorm<Eigen::Infinity>() +
+                  cb.template lpNorm<Eigen::Infinity>() + z.R_a + z.R_b + r;
+  return S(64) * eps<S>() * scale;
+}
+
+}  // namespace dz
