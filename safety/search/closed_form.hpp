@@ -19,6 +19,7 @@
 #include "safety/core/capacities.hpp"
 #include "safety/danger_zone/link_state.hpp"
 #include "safety/geometry/shapes.hpp"
+#include "safety/kinematics/wire_model.hpp"
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
 
@@ -364,6 +365,29 @@ inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::siz
   r.delta_upper = std::fmax(best_hi, best_lo);
   r.status = Status::Ok;
   return r;
+}
+
+// Robot-level entry with the same inputs as delta_search (the diverse channel): FK + Jacobian
+// velocities of the wire model, the braking law of `braking` at qd_n, the chain's clearances.
+template <class S, std::size_t N>
+inline ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
+                                             const kin_detail::JointArg<S, N>& q,
+                                             const kin_detail::JointArg<S, N>& qd_n,
+                                             const ClosedFormObstacles<S>& obs,
+                                             const BrakingPolicy<S>& braking) {
+  static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
+  ClosedFormResult<S> bad;
+  WireModel<S, N> wire;
+  Status st = wire_model(chain, q, qd_n, wire);
+  if (st != Status::Ok) { bad.status = st; return bad; }
+  LinkState<S> links[N + 1];
+  std::size_t nl = 0;
+  st = link_states(wire, links, nl);
+  if (st != Status::Ok) { bad.status = st; return bad; }
+  BrakingLaw<S> law;
+  st = make_braking_law(braking, qd_n.data(), chain.n_joints, law);
+  if (st != Status::Ok) { bad.status = st; return bad; }
+  return closed_form_delta(links, nl, chain.clearance, obs, law);
 }
 
 }  // namespace dz

@@ -35,7 +35,10 @@ namespace dz {
                                             const BrakingLaw<S>&, S, S, S&, S&, int&);          \
   template ClosedFormResult<S> closed_form_delta<S>(const LinkState<S>*, std::size_t, const S*, \
                                                     const ClosedFormObstacles<S>&,              \
-                                                    const BrakingLaw<S>&);
+                                                    const BrakingLaw<S>&);                \
+  template ClosedFormResult<S> closed_form_delta<S, kMaxJoints>(                                \
+      const DhChain<S, kMaxJoints>&, const JointVector<S, kMaxJoints>&,                         \
+      const JointVector<S, kMaxJoints>&, const ClosedFormObstacles<S>&, const BrakingPolicy<S>&);
 
 DZ_POLICIES_INSTANTIATE(float)
 DZ_POLICIES_INSTANTIATE(double)

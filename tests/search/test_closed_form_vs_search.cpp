@@ -109,6 +109,11 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
         closed_form_delta(s.links, s.nl, static_cast<const double*>(nullptr), obs, s.law);
     ASSERT_EQ(cf.status, Status::Ok);
     EXPECT_EQ(cf.delta, cf.delta_upper);  // points: exact
+    // Robot-level entry (same inputs as delta_search) gives the same answer.
+    const ClosedFormResult<double> cr = closed_form_delta(s.c, s.q, s.qd, obs, s.cfg.braking);
+    ASSERT_EQ(cr.status, Status::Ok);
+    EXPECT_EQ(cr.delta, cf.delta);
+    EXPECT_EQ(cr.limiting_link, cf.limiting_link);
     SearchConfig<double> ce = s.cfg;
     ce.method = ZoneMethod::Exact;
     const DeltaResult<double> re = delta_search(s.c, s.q, s.qd, set, ce);
@@ -191,6 +196,9 @@ TEST(ClosedFormVsSearch, DegenerateCasesAgree) {
       closed_form_delta(links, nl, static_cast<const double*>(nullptr), on_bad, law);
   EXPECT_EQ(cb.status, Status::NonFinite);
   EXPECT_EQ(cb.delta, 0.0);
+  const ClosedFormResult<double> crb = closed_form_delta(c, q, bad, o, cfg.braking);
+  EXPECT_NE(crb.status, Status::Ok);
+  EXPECT_EQ(crb.delta, 0.0);
   ObstacleSet<double> bad_set;
   EXPECT_NE(bad_set.add_point(nanp), Status::Ok);  // rejected at the door
 }
