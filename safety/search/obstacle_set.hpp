@@ -14,6 +14,7 @@
 #include "safety/core/status.hpp"
 #include "safety/core/vec.hpp"
 #include "safety/geometry/shapes.hpp"
+#include "safety/gjk/gjk.hpp"
 
 namespace dz {
 
@@ -48,10 +49,11 @@ class ObstacleSet {
   static constexpr std::size_t kCapacity = kMaxShapes;
   static constexpr std::size_t kVertexCapacity = kMaxObstacleVertices;
 
-  // `touch_tolerance` is added to every shape's inflation (pass gjk_touch_tolerance<S>()): a GJK
-  // that reports Separated for overlaps up to that depth then still never misses a collision with
-  // the uninflated shape.
-  explicit ObstacleSet(S touch_tolerance = S(0)) : touch_tol_(touch_tolerance) {}
+  // `touch_tolerance` is added to every shape's inflation (default gjk_touch_tolerance<S>()): a
+  // GJK that reports Separated for overlaps up to that depth then still never misses a collision
+  // with the uninflated shape. Storage is ~120 kB (double) / ~60 kB (float): give the set static
+  // storage on the target, not the stack.
+  explicit ObstacleSet(S touch_tolerance = gjk_touch_tolerance<S>()) : touch_tol_(touch_tolerance) {}
 
   // All add_* take the human margin (>= 0, m) and an optional input index (default: the running
   // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error the

@@ -227,6 +227,16 @@ TEST(ObstacleSet, CapacityOverflow) {
   EXPECT_EQ(set->add_convex(big, kMaxPolytopeVertices + 1), Status::InvalidArgument);
 }
 
+TEST(ObstacleSet, DefaultInflationIsTheGjkTouchTolerance) {
+  auto d = std::make_unique<ObstacleSet<D>>();
+  EXPECT_EQ(d->touch_tolerance(), gjk_touch_tolerance<D>());
+  ASSERT_EQ(d->add_point({0, 0, 0}), Status::Ok);
+  EXPECT_EQ(d->shape(0).radius, gjk_touch_tolerance<D>());
+  auto f = std::make_unique<ObstacleSet<float>>();
+  EXPECT_EQ(f->touch_tolerance(), gjk_touch_tolerance<float>());
+  EXPECT_EQ(std::make_unique<ObstacleSet<D>>(-1.0)->add_point({0, 0, 0}), Status::OutOfRange);
+}
+
 TEST(ObstacleSet, InflationIsSupersetAndBoundsContainShapes) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<D> u(-1, 1);
