@@ -19,3 +19,7 @@ target_compile_definitions(test_sim_cli PRIVATE DZ_BINARY="$<TARGET_FILE:dz>"
 
 dz_add_test(test_sim_scenario test_scenario.cpp)
 target_link_libraries(test_sim_scenario PRIVATE dz_sim)
+
+dz_add_test(test_sim_zone test_zone_build.cpp)
+target_link_libraries(test_sim_zone PRIVATE dz_sim)
+target_compile_definitions(test_sim_zone PRIVATE DZ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
