@@ -291,6 +291,27 @@ TEST(DzCli, CheckBatchKeepsOrderAndContinuesAfterErrors) {
   EXPECT_NEAR(de, 0.5 * da, 2e-3);
 }
 
+// Valid JSON whose kinematics overflow (DH lengths 1e308): the safety core answers NonFinite.
+// That is a result (delta = 0, exit 1 for `check`), or an internal failure for `zone` (exit 1).
+TEST(DzCli, NonOkSafetyStatusExits1) {
+  const std::string robot =
+      "{\"convention\": \"standard\", \"dh\": [[1e308, 1e308, 0, 0], [1e308, 1e308, 0, 0]]}";
+  const std::string sc = write_file(
+      "overflow_scenario.json",
+      "{\"robot\": " + robot + ", \"q\": [0, 0], \"qd_nominal\": [1, 1], \"braking\": "
+      "{\"mode\": \"constant\", \"Tb\": 0.2}, \"obstacles\": [{\"type\": \"point\", \"p\": [1, 0, 0]}]}");
+  DzRun r = dz("check '" + sc + "'");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("\"status\":\"non_finite\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"delta\":0.0"), std::string::npos) << r.out;
+  const std::string st = write_file(
+      "overflow_state.json", "{\"robot\": " + robot + ", \"q\": [0, 0], \"qd\": [1, 1], \"Tb\": 0.2}");
+  r = dz("zone '" + st + "' --out '" + (scratch() / "ovf").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("non_finite"), std::string::npos) << r.err;
+}
+
 TEST(DzCli, CheckBatchOfNothingIsNothing) {
   const DzRun r = dz("check --batch", "");
   EXPECT_EQ(r.status, 0);
