@@ -12,6 +12,15 @@
 
 namespace dzt {
 
+// Work scale of the property tests. Release (what CI times) runs the full counts (>= 10^4 random
+// states); an unoptimised Debug build of fixed-size Eigen is ~100x slower, so it runs 1/25.
+#ifdef NDEBUG
+constexpr int kWorkDivisor = 1;
+#else
+constexpr int kWorkDivisor = 25;
+#endif
+constexpr int scaled(int n) { return n / kWorkDivisor > 0 ? n / kWorkDivisor : 1; }
+
 using V3 = dz::Vec3<double>;
 
 struct Case {

@@ -24,7 +24,7 @@ TEST(ExactDz, MembershipAndDistanceAgreeWithBruteForce) {
   std::mt19937_64 g(21);
   double worst_gap = 0;
   int inside = 0, outside = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < dzt::scaled(3000); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::ExactDz<double> e;
     ASSERT_EQ(dz::make_exact_dz(c.link, c.Tb, c.delta, e), dz::Status::Ok);
@@ -44,8 +44,8 @@ TEST(ExactDz, MembershipAndDistanceAgreeWithBruteForce) {
       if (brute > 1e-6) { EXPECT_LT(m, 0.0) << i; ++outside; }
     }
   }
-  EXPECT_GT(inside, 200);
-  EXPECT_GT(outside, 500);
+  EXPECT_GT(inside, dzt::scaled(200));
+  EXPECT_GT(outside, dzt::scaled(500));
   EXPECT_LT(worst_gap, 5e-3);  // Lipschitz bracket: <= lip * h / (2 * 64 * 16)
   std::printf("  distance bracket: worst upper - lower = %.3g m\n", worst_gap);
 }
@@ -54,7 +54,7 @@ TEST(ExactDz, MembershipAndDistanceAgreeWithBruteForce) {
 TEST(ExactDz, EnvelopeOfEq13IsOnTheBoundary) {
   std::mt19937_64 g(22);
   int checked = 0;
-  for (int i = 0; i < 4000; ++i) {
+  for (int i = 0; i < dzt::scaled(4000); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::ExactDz<double> e;
     ASSERT_EQ(dz::make_exact_dz(c.link, c.Tb, c.delta, e), dz::Status::Ok);
@@ -75,13 +75,13 @@ TEST(ExactDz, EnvelopeOfEq13IsOnTheBoundary) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 10000);
+  EXPECT_GT(checked, dzt::scaled(10000));
 }
 
 TEST(ExactDz, ConvexRadiusBoundOfTheRoundCone) {
   // R_s <= (1-s) R_a + s R_b (facts.md 2): the exact zone lies inside (a).
   std::mt19937_64 g(23);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < dzt::scaled(2000); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::ExactDz<double> e;
     ASSERT_EQ(dz::make_exact_dz(c.link, c.Tb, c.delta, e), dz::Status::Ok);

@@ -59,7 +59,7 @@ std::vector<V3> points_on_zone(const dzt::Case& c, std::mt19937_64& g, int n_ran
 TEST(ExactMesh, ContainsTheExactZoneAndStaysWithinItsBound) {
   std::mt19937_64 g(31);
   Mesh m;
-  int n_states = 10000, wn_points = 0, vertex_checks = 0;
+  int n_states = dzt::scaled(10000), wn_points = 0, vertex_checks = 0;
   double worst_wn = 2, worst_ratio = 0, mean_rel_bound = 0;
   int n_rel = 0;
   for (int i = 0; i < n_states; ++i) {
@@ -102,7 +102,7 @@ TEST(ExactMesh, ContainsTheExactZoneAndStaysWithinItsBound) {
 TEST(ExactMesh, FarPointsAreOutside) {
   std::mt19937_64 g(32);
   Mesh m;
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < dzt::scaled(500); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::DangerZone<double> z;
     ASSERT_EQ(dz::make_danger_zone(c.link, c.Tb, c.delta, z), dz::Status::Ok);
@@ -231,7 +231,7 @@ TEST(ExactMesh, NonFiniteAndInconsistentInputsAreErrors) {
 TEST(ExactMesh, FloatBuildIsConservative) {
   std::mt19937_64 g(33);
   dz::ExactMeshDefault<float> m;
-  for (int i = 0; i < 800; ++i) {
+  for (int i = 0; i < dzt::scaled(800); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::LinkState<float> lf;
     lf.r_a = c.link.r_a.cast<float>();

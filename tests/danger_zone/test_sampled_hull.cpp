@@ -136,13 +136,13 @@ void containment_study(int n_states, std::uint64_t seed) {
 }
 
 TEST(SampledHull, ContainsRoundConeAndExactZone200) {
-  containment_study<dz::SampledHull200<double>>(12000, 11);
+  containment_study<dz::SampledHull200<double>>(dzt::scaled(12000), 11);
 }
 TEST(SampledHull, ContainsRoundConeAndExactZone435) {
-  containment_study<dz::SampledHull435<double>>(10000, 12);
+  containment_study<dz::SampledHull435<double>>(dzt::scaled(10000), 12);
 }
 TEST(SampledHull, ContainsRoundConeCoarse) {  // the bound must hold at any resolution
-  containment_study<dz::SampledHull<double, 2, 6>>(10000, 13);
+  containment_study<dz::SampledHull<double, 2, 6>>(dzt::scaled(10000), 13);
 }
 
 TEST(SampledHull, CircumscriptionFactorValues) {
@@ -295,7 +295,7 @@ TEST(SampledHull, NonFiniteInputIsAnError) {
 TEST(SampledHull, FloatIsConservative) {
   std::mt19937_64 g(99);
   dz::SampledHull200<float> h;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < dzt::scaled(3000); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::DangerZone<double> zd;
     ASSERT_EQ(dz::make_danger_zone(c.link, c.Tb, c.delta, zd), dz::Status::Ok);

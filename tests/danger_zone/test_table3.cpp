@@ -20,7 +20,7 @@ TEST(Volume, HammersleyTestVectors) {  // facts.md section 3, N = 1000
 TEST(Volume, RoundConeFormulaMatchesTheIntegral) {
   std::mt19937_64 g(41);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < dzt::scaled(2000); ++i) {
     dz::DangerZone<double> z;
     z.o_a = dzt::rand_in_ball(g, 1.0);
     z.o_b = z.o_a + (i % 10 == 0 ? 0.0 : u(g)) * dzt::rand_unit(g);
@@ -47,7 +47,8 @@ TEST(Volume, RoundConeFormulaMatchesTheIntegral) {
 TEST(Volume, ExactIntegralMatchesHammersleyQmc) {
   std::mt19937_64 g(42);
   int checked = 0;
-  for (int i = 0; i < 40; ++i) {
+  const int n_states = dzt::kWorkDivisor == 1 ? 40 : 8;
+  for (int i = 0; i < n_states; ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::ExactDz<double> e;
     dz::DangerZone<double> z;
@@ -67,15 +68,15 @@ TEST(Volume, ExactIntegralMatchesHammersleyQmc) {
     EXPECT_GE(va, ve * (1 - 1e-12));  // (a) contains the exact zone
     ++checked;
   }
-  EXPECT_GT(checked, 10);
+  EXPECT_GT(checked, n_states / 4);
 }
 
 TEST(Volume, ComauTable3) {
-  const dzt::Table3 t = dzt::comau_table3(10000, 2823, true);
+  const dzt::Table3 t = dzt::comau_table3(dzt::scaled(10000), 2823, true);
   dzt::print_table3(t, true);
   EXPECT_EQ(t.status_errors, 0);
   for (int i = 0; i < dzt::kComauLinks; ++i) {
-    EXPECT_GT(t.n_used[i], 9000) << i;
+    EXPECT_GT(t.n_used[i], dzt::scaled(9000)) << i;
     EXPECT_TRUE(std::isfinite(t.sigma_a[i]) && std::isfinite(t.sigma_b[i]) &&
                 std::isfinite(t.sigma_c[i]));
     EXPECT_GE(t.min_a[i], -1e-6) << "round cone smaller than the exact zone, link " << i + 1;
