@@ -93,7 +93,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
     // L = 0 (zero-length link or rounding residue): one ball around the midpoint holds both.
     ca = cb = S(0.5) * (z.o_a + z.o_b);
     Ra = Rb = std::fmax(z.R_a, z.R_b) + S(0.5) * L;
-    extra = S(0.5) * L;
+    extra = L;  // a point of that ball is within L of the bigger end ball
   } else {
     n = axis / L;
     if (std::fabs(Ra - Rb) >= L) {  // one ball contains the other: sample the bigger one only
