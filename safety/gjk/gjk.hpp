@@ -19,6 +19,7 @@
 #include "safety/core/capacities.hpp"
 #include "safety/core/vec.hpp"
 #include "safety/gjk/simplex.hpp"
+#include "safety/gjk/support.hpp"
 
 namespace dz {
 
@@ -30,7 +31,8 @@ struct GjkResult {
   S distance{0};     // valid when Separated (>= 0), else 0: |witness_a - witness_b| (an upper
                      // bound of the true distance); gjk_intersect: equals lower_bound
   S lower_bound{0};  // certified lower bound of the true distance (>= 0) when Separated
-  Vec3<S> witness_a{Vec3<S>::Zero()};  // closest points when Separated (gjk_distance)
+  Vec3<S> witness_a{Vec3<S>::Zero()};  // closest points when Separated (gjk_distance only;
+                                       // gjk_intersect leaves them zero)
   Vec3<S> witness_b{Vec3<S>::Zero()};
   // When Separated: the certifying axis n (unnormalised, from A towards B):
   // -h_A(n/|n|) - h_B(-n/|n|) >= lower_bound, i.e. a separating plane (up to rounding).
@@ -96,19 +98,22 @@ inline void witnesses(const SimplexStore<S>& s, GjkResult<S>& r) {
   r.witness_b = wb;
 }
 
-// Keep only the vertices the sub-algorithm used (sub.idx is increasing).
-template <class S>
+// Keep only the vertices the sub-algorithm used, compacting in place (sub.idx is increasing,
+// so idx[m] >= m). Intersect mode does not track the support points of A and B.
+template <bool Track, class S>
 inline void reduce(const SubResult<S>& sub, SimplexStore<S>& s) {
-  SimplexStore<S> out;
   for (std::uint32_t m = 0; m < sub.n && m < 4; ++m) {  // bound: 4 simplex vertices
     const std::uint8_t k = sub.idx[m];
-    out.w[m] = s.w[k];
-    out.a[m] = s.a[k];
-    out.b[m] = s.b[k];
-    out.lambda[m] = sub.lambda[m];
+    if (k != m) {
+      s.w[m] = s.w[k];
+      if (Track) {
+        s.a[m] = s.a[k];
+        s.b[m] = s.b[k];
+      }
+    }
+    s.lambda[m] = sub.lambda[m];
   }
-  out.n = sub.n;
-  s = out;
+  s.n = sub.n;
 }
 
 // The GJK loop. Intersect = true exits as soon as a separating axis is found.
@@ -117,7 +122,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
   GjkResult<S> res;  // status Degenerate until proven otherwise
   const S tol = gjk_touch_tolerance<S>();
   const S zero_tol = S(0.5) * tol;
-  Vec3<S> v = shape_a.center() - shape_b.center();  // a point of A - B
+  Vec3<S> v = center<S>(shape_a) - center<S>(shape_b);  // a point of A - B (support.hpp)
   if (!is_finite(v)) return res;                   // NaN/Inf input: Degenerate (collision)
   S vv = v.squaredNorm();
   if (!(vv > zero_tol * zero_tol)) {  // interior points (almost) coincide
@@ -128,8 +133,8 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
   for (std::uint32_t it = 0; it < Cap; ++it) {  // bound: Cap (= kGjkMaxIterations)
     res.iterations = it + 1;
     const Vec3<S> d = -v;
-    const Vec3<S> pa = shape_a.support(d);
-    const Vec3<S> pb = shape_b.support(v);
+    const Vec3<S> pa = support(shape_a, d);  // support.hpp: shape.support(d) or fast scan
+    const Vec3<S> pb = support(shape_b, v);
     res.support_calls += 2;
     const Vec3<S> w = pa - pb;  // support of A - B in direction -v
     if (!is_finite(w)) {
@@ -137,40 +142,36 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
       return res;
     }
     const S vw = v.dot(w);
-    const S vn = std::sqrt(vv);
     if (Intersect && vw > S(0)) {  // -v separates: h_{A-B}(-v) < 0; lower bound vw/|v|
       res.status = GjkStatus::Separated;
-      res.distance = vw / vn;
+      res.distance = vw / std::sqrt(vv);
       res.lower_bound = res.distance;
       res.axis = -v;
-      if (s.n > 0) {
-        witnesses(s, res);
-      } else {
-        res.witness_a = shape_a.center();
-        res.witness_b = shape_b.center();
-      }
       return res;
     }
+    const S vn = std::sqrt(vv);
     // Convergence: |v| - vw/|v| <= T/2 + rel |v|; then d* in [vw/|v|, |v|] (v in conv(W)).
     if (s.n > 0 && (vv - vw) <= (S(0.5) * tol + gjk_rel_tolerance<S>() * vn) * vn) {
       res.status = GjkStatus::Separated;
-      res.distance = vn;
       res.lower_bound = vw > S(0) ? vw / vn : S(0);
+      res.distance = Intersect ? res.lower_bound : vn;
       res.axis = -v;
-      witnesses(s, res);
+      if (!Intersect) witnesses(s, res);
       return res;
     }
     if (s.n >= 4) return res;  // cannot happen (4 vertices means v = 0); Degenerate
     s.w[s.n] = w;
-    s.a[s.n] = pa;
-    s.b[s.n] = pb;
+    if (!Intersect) {
+      s.a[s.n] = pa;
+      s.b[s.n] = pb;
+    }
     s.n += 1;
     const SubResult<S> sub = signed_volumes(s.w, s.n);
     if (sub.n == 0 || !is_finite(sub.v) || !std::isfinite(sub.vv)) {
       res.status = GjkStatus::Degenerate;
       return res;
     }
-    reduce(sub, s);
+    reduce<!Intersect>(sub, s);
     if (sub.n == 4 || !(sub.vv > zero_tol * zero_tol)) {  // origin in (or at) the simplex
       res.status = GjkStatus::Intersecting;
       return res;
@@ -184,7 +185,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
         res.lower_bound = lb > S(0) ? lb : S(0);
         res.distance = Intersect ? res.lower_bound : std::sqrt(sub.vv);
         res.axis = -v;
-        witnesses(s, res);
+        if (!Intersect) witnesses(s, res);
         return res;
       }
       res.status = GjkStatus::Degenerate;

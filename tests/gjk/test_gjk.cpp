@@ -237,6 +237,23 @@ TEST(Gjk, DegenerateShapes) {
   EXPECT_NEAR(r.distance, 0.5, dtol(0.5));
 }
 
+TEST(Gjk, FastPolytopeScanEqualsShapeSupport) {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < 300; ++k) {
+    ConvexPolytope<double> p;
+    const int nv = 1 + k % 128;
+    for (int i = 0; i < nv; ++i) ASSERT_EQ(p.push(V(n(rng), n(rng), n(rng))), dz::Status::Ok);
+    if (k % 3 == 0) p.v[nv / 2] = p.v[nv - 1];  // a tie: lowest index wins in both
+    for (int j = 0; j < 20; ++j) {
+      const V d(n(rng), n(rng), n(rng));
+      EXPECT_EQ(dz::gjk_detail::support(p, d), p.support(d));
+    }
+    const V d = p.v[nv - 1];  // direction of an existing vertex
+    EXPECT_EQ(dz::gjk_detail::support(p, d), p.support(d));
+  }
+}
+
 TEST(Gjk, FloatMatchesDouble) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

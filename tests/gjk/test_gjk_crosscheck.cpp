@@ -88,7 +88,7 @@ void run_pair(const Shape<double>& sa, const Shape<double>& sb, const A& a, cons
     if (sa.kind == Kind::Zone && sb.kind == Kind::Zone) zv = ref::signed_dist(sa.z, sb.z);
     std::vector<V> dirs;
     if (!rd.collides()) dirs.push_back(rd.witness_b - rd.witness_a);
-    if (!ri.collides()) dirs.push_back(ri.witness_b - ri.witness_a);
+    if (!ri.collides()) dirs.push_back(ri.axis);
     const ref::Interval iv = ref::bounds(sa, sb, dirs, rng);
     L = iv.L;
     U = iv.U;
