@@ -17,7 +17,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 #ifdef NDEBUG
 constexpr int kRandomTrials = 20000;
 #else
-constexpr int kRandomTrials = 4000;  // Debug builds: a fifth
+constexpr int kRandomTrials = 500;  // Debug builds (unoptimised Eigen is ~50x slower)
 #endif
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -1,11 +1,12 @@
 // Safety-property shard 0 of 4 (see test_safety_property_impl.hpp). Seeds differ per shard.
 #include "test_safety_property_impl.hpp"
 
-// 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard); a tenth in Debug builds.
+// 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard);
+// a fortieth in Debug builds (unoptimised Eigen is ~50x slower).
 #ifdef NDEBUG
 #define DZ_SAFETY_PROP_SCALE 1
 #else
-#define DZ_SAFETY_PROP_SCALE 10
+#define DZ_SAFETY_PROP_SCALE 40
 #endif
 #ifndef DZ_SAFETY_PROP_DOUBLE
 #define DZ_SAFETY_PROP_DOUBLE (20000 / DZ_SAFETY_PROP_SCALE)
