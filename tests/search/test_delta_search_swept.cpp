@@ -15,7 +15,7 @@ using D = double;
 
 // f(l,t) - R_a - r on a grid, and the Lipschitz-based grid error.
 D brute_gap(const DangerZone<D>& z, const Vec3<D>& ca, const Vec3<D>& cb, D r, D& grid_err) {
-  const int n = 300;
+  const int n = 150;
   const Vec3<D> a = z.o_b - z.o_a, b = cb - ca;
   D best = 1e300;
   for (int i = 0; i <= n; ++i)
@@ -58,7 +58,7 @@ Case random_case(std::mt19937& rng, int kind) {
 
 TEST(SweptDistance, MatchesBruteForceOverTheSquare) {
   std::mt19937 rng(1);
-  for (int k = 0; k < 400; ++k) {
+  for (int k = 0; k < 240; ++k) {  // 240 x 151^2 evaluations: a few seconds in Debug
     const Case c = random_case(rng, k);
     D err = 0;
     const D bf = brute_gap(c.z, c.ca, c.cb, c.r, err);
