@@ -127,6 +127,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
                           const JointVector<S, N>& qd_n, const ObstacleSet<S>& set,
                           const SearchConfig<S>& cfg, Zone& zone) {
   static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
+  static_assert(kMaxShapes <= 65536, "candidate indices are 16-bit");
   DeltaResult<S> res;  // status InvalidArgument, delta 0
   auto fail = [](Status st) {
     DeltaResult<S> r;
