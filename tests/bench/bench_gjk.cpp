@@ -213,15 +213,18 @@ BENCHMARK(BM_CcdMpr_Sampled435_vs_Poly100);
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration && r.iterations > 0)
-        ns_[r.benchmark_name()] = r.GetAdjustedRealTime();  // in the run's time unit (ns)
+    // CPU time per query (ns; robust on a shared machine); the median when repetitions ran.
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Iteration && r.iterations > 0) ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   void ratios() const {
     static const char* const kCases[] = {"AnalyticDZ_vs_Capsule", "AnalyticDZ_vs_Poly100",
                                          "Sampled200_vs_Poly100", "Sampled435_vs_Poly100"};
-    std::printf("\nRatio own GJK / libccd on the same queries (same run; < 1 = own faster):\n");
+    std::printf("\nRatio own GJK / libccd, CPU time per query on the same queries (same run; < 1 = own faster):\n");
     for (const char* c : kCases) {
       const auto own = ns_.find(std::string("BM_Own_") + c);
       const auto g = ns_.find(std::string("BM_CcdGjk_") + c);
