@@ -11,7 +11,9 @@
 //                   true distance d* in [lower_bound, distance] (gjk_distance: distance is
 //                   the witness length; distance - lower_bound <= T/2 + rel * distance, with
 //                   rel = gjk_rel_tolerance<S>(), unless a rounding stall ended the iteration).
-//  * overlap > T  =>  collides().   distance > T  =>  Separated (unless the cap is reached).
+//  * overlap > T  =>  collides().
+//  * distance > T  =>  Separated in double; in float only beyond ~sqrt(eps) x feature length
+//    (~1e-3 m for 1 m features), nearer pairs may read Degenerate (measured, docs/gjk.md).
 //  Callers inflate obstacles by T so that Separated implies "not penetrating".
 #pragma once
 #include <cstdint>

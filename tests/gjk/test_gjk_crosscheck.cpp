@@ -23,7 +23,11 @@ using zoo::Kind;
 using zoo::Shape;
 using V = dz::Vec3<double>;
 
-constexpr int kPairs = 100000;
+#ifdef NDEBUG
+constexpr int kPairs = 100000;  // Release (CI): the full 1e5 pairs, ~20 s on this machine
+#else
+constexpr int kPairs = 20000;   // Debug: same generator and checks, fewer pairs
+#endif
 constexpr int kMethods = 7;
 const char* const kMethodName[kMethods] = {"own GJK double distance", "own GJK double intersect",
                                            "own GJK float distance",  "own GJK float intersect",
