@@ -60,16 +60,17 @@ bool finite_inputs(const CcdShape& a, const CcdShape& b) {
 
 }  // namespace
 
-CcdResult ccd_gjk(const CcdShape& a, const CcdShape& b) {
+CcdResult ccd_gjk(const CcdShape& a, const CcdShape& b, unsigned long max_iterations) {
   CcdResult r;
   if (!finite_inputs(a, b)) return r;  // collides = true
-  const ccd_t c = make_ccd();
+  ccd_t c = make_ccd();
+  c.max_iterations = max_iterations;
   a.calls = 0;
   b.calls = 0;
   r.raw = ccdGJKIntersect(&a, &b, &c);
   r.support_calls = a.calls + b.calls;
   r.iterations = a.calls > 0 ? a.calls - 1 : 0;  // one support before the loop
-  r.cap_reached = r.iterations >= kCcdMaxIterations;
+  r.cap_reached = r.iterations >= max_iterations;  // also flags a legitimate exit on the last one
   r.collides = (r.raw == 1) || r.cap_reached;
   return r;
 }

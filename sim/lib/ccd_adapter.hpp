@@ -42,7 +42,8 @@ struct CcdShape {
   mutable std::uint32_t calls{0};
 };
 
-CcdResult ccd_gjk(const CcdShape& a, const CcdShape& b);
+// max_iterations is libccd's GJK cap (tests pass a tiny one to exercise the mitigation).
+CcdResult ccd_gjk(const CcdShape& a, const CcdShape& b, unsigned long max_iterations = kCcdMaxIterations);
 CcdResult ccd_mpr(const CcdShape& a, const CcdShape& b);
 
 namespace ccd_detail {
