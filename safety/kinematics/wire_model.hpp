@@ -111,6 +111,21 @@ Status wire_model(const DhChain<S, N>& chain, const kin_detail::JointArg<S, N>& 
   return Status::Ok;
 }
 
+// Input domain of the delta-search (docs/safety-domain.md): every frame origin within
+// kMaxCoordinate per component and every origin velocity |v_k| <= kMaxLinkSpeed. NonFinite for
+// NaN/Inf, OutOfRange beyond the limits, InvalidArgument for a bad frame count.
+template <class S, std::size_t N>
+Status wire_in_domain(const WireModel<S, N>& wire) {
+  if (wire.n_frames < 1 || wire.n_frames > N + 2) return Status::InvalidArgument;
+  for (std::size_t k = 0; k < wire.n_frames; ++k) {  // bound: N + 2
+    if (!is_finite(wire.origin[k]) || !is_finite(wire.velocity[k])) return Status::NonFinite;
+    if (!(wire.origin[k].template lpNorm<Eigen::Infinity>() <= S(kMaxCoordinate)) ||
+        !(wire.velocity[k].norm() <= S(kMaxLinkSpeed)))
+      return Status::OutOfRange;
+  }
+  return Status::Ok;
+}
+
 // Link i (0-based) = segment O_i -> O_{i+1} with the end velocities. Zero-length links are kept.
 // InvalidArgument if the wire model has fewer than 2 or more than N + 2 frames; NonFinite on NaN.
 template <class S, std::size_t N>

@@ -5,6 +5,9 @@
 // Returns delta_min: the largest delta VERIFIED collision-free (never Algorithm 2's delta_c, which
 // may collide); delta = 0 (stop) needs no verification. Per link i: delta_i, delta = min_i delta_i.
 // Any invalid input -> status != Ok and delta = 0. WCET bound: max_support_calls(), docs/wcet.md.
+// Input domain (docs/safety-domain.md, capacities.hpp): obstacles (ObstacleSet), frame origins
+// and speeds (wire_in_domain), T_b, T_r, adaptive T_b(1) <= kMaxBrakingTime, clearance <=
+// kMaxClearance; outside -> OutOfRange. A zone outside kMaxZoneExtent counts as a collision.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -151,9 +154,18 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   st = link_states(wire, links, nl);
   if (st != Status::Ok) return fail(st);
   if (nl < 1 || nl > N + 1) return fail(Status::InvalidArgument);
+  st = wire_in_domain(wire);  // |O_k| <= kMaxCoordinate, |v_k| <= kMaxLinkSpeed
+  if (st != Status::Ok) return fail(st);
+  for (std::size_t i = 0; i < nl; ++i)  // bound: N + 1
+    if (!(chain.clearance[i] <= S(kMaxClearance))) return fail(Status::OutOfRange);
   BrakingLaw<S> law;
   st = make_braking_law(cfg.braking, qd_n, chain.n_joints, law);
   if (st != Status::Ok) return fail(st);
+  // T_b, T_r and the largest braking time T_b(1) = c0 + c1 (eq. 14) within kMaxBrakingTime.
+  const S tb_max = S(kMaxBrakingTime);
+  if (!(cfg.braking.Tb <= tb_max) || !(cfg.braking.Tr <= tb_max) || !(law.c0 <= tb_max) ||
+      !(law.c1 <= tb_max) || !(law.Tb(S(1)) <= tb_max))
+    return fail(Status::OutOfRange);
   const std::uint32_t steps = bisection_steps(cfg.tolerance);
 
   S beta[N + 1];

@@ -23,6 +23,12 @@ namespace dz {
 // over the set (validate, broad phase setup) is O(kMaxShapes + kMaxObstacleVertices).
 inline constexpr std::size_t kMaxObstacleVertices = 2048;
 
+// Input domain (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate.
+template <class S>
+inline bool in_coordinate_domain(const Vec3<S>& p) {
+  return p.template lpNorm<Eigen::Infinity>() <= S(kMaxCoordinate);  // NaN -> false
+}
+
 enum class ObstacleKind : std::uint8_t { Point, Sphere, Capsule, Triangle, Polytope };
 
 // One stored shape. Point/Sphere/Capsule are kept as a "swept segment" core [a, b] with total
@@ -57,7 +63,8 @@ class ObstacleSet {
 
   // All add_* take the human margin (>= 0, m) and an optional input index (default: the running
   // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error the
-  // set is unchanged.
+  // set is unchanged. Domain (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate,
+  // r + margin <= kMaxShapeRadius, touch tolerance <= kMaxShapeRadius; else OutOfRange.
   Status add_point(const Vec3<S>& p, S margin = S(0), int index = -1) {
     return add_swept(ObstacleKind::Point, p, p, S(0), margin, index);
   }
@@ -77,6 +84,8 @@ class ObstacleSet {
     const Status st = check_common(margin, s);
     if (st != Status::Ok) return st;
     if (!is_finite(v0) || !is_finite(v1) || !is_finite(v2)) return Status::NonFinite;
+    if (!in_coordinate_domain(v0) || !in_coordinate_domain(v1) || !in_coordinate_domain(v2))
+      return Status::OutOfRange;
     const Vec3<S> ctr = (v0 + v1 + v2) / S(3);
     const S r = std::fmax((v0 - ctr).norm(), std::fmax((v1 - ctr).norm(), (v2 - ctr).norm()));
     s.bound = {ctr, r + s.inflate};
@@ -94,6 +103,7 @@ class ObstacleSet {
     Vec3<S> ctr = Vec3<S>::Zero();
     for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxPolytopeVertices
       if (!is_finite(v[i])) return Status::NonFinite;
+      if (!in_coordinate_domain(v[i])) return Status::OutOfRange;
       ctr += v[i];
     }
     ctr /= static_cast<S>(n);
@@ -184,6 +194,9 @@ class ObstacleSet {
           !is_finite(s.inflate) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
         return Status::NonFinite;
       if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
+      if (!in_coordinate_domain(s.a) || !in_coordinate_domain(s.b) || !in_coordinate_domain(s.c) ||
+          s.radius > radius_cap() || s.inflate > radius_cap())
+        return Status::OutOfRange;
       if (s.kind == ObstacleKind::Polytope) {
         if (s.count == 0 || s.count > kMaxPolytopeVertices ||
             std::size_t(s.first) + std::size_t(s.count) > n_vertices_)
@@ -193,16 +206,23 @@ class ObstacleSet {
         return Status::InvalidArgument;
       }
     }
-    for (std::size_t i = 0; i < n_vertices_; ++i)  // bound: kMaxObstacleVertices
+    for (std::size_t i = 0; i < n_vertices_; ++i) {  // bound: kMaxObstacleVertices
       if (!is_finite(pool_[i])) return Status::NonFinite;
+      if (!in_coordinate_domain(pool_[i])) return Status::OutOfRange;
+    }
     return Status::Ok;
   }
 
  private:
+  // Largest stored radius/inflation: (r + margin) + touch tolerance, plus rounding slack.
+  S radius_cap() const {
+    return (S(kMaxShapeRadius) + touch_tol_) * (S(1) + S(4) * eps<S>());
+  }
   Status check_common(S margin, ObstacleShape<S>& s) const {
     if (n_ >= kCapacity) return Status::CapacityExceeded;
     if (!is_finite(margin) || !is_finite(touch_tol_)) return Status::NonFinite;
     if (margin < S(0) || touch_tol_ < S(0)) return Status::OutOfRange;
+    if (margin > S(kMaxShapeRadius) || touch_tol_ > S(kMaxShapeRadius)) return Status::OutOfRange;
     s.inflate = margin + touch_tol_;
     return is_finite(s.inflate) ? Status::Ok : Status::NonFinite;
   }
@@ -212,7 +232,8 @@ class ObstacleSet {
     const Status st = check_common(margin, s);
     if (st != Status::Ok) return st;
     if (!is_finite(a) || !is_finite(b) || !is_finite(r)) return Status::NonFinite;
-    if (r < S(0)) return Status::OutOfRange;
+    if (r < S(0) || !(r + margin <= S(kMaxShapeRadius))) return Status::OutOfRange;
+    if (!in_coordinate_domain(a) || !in_coordinate_domain(b)) return Status::OutOfRange;
     s.a = a;
     s.b = b;
     s.radius = r + s.inflate;

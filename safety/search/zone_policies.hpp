@@ -47,6 +47,7 @@ inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
   const S scale = S(1) + a.template lpNorm<Eigen::Infinity>() +
                   b.template lpNorm<Eigen::Infinity>() + s.c.template lpNorm<Eigen::Infinity>() +
                   rho + s.r;
+  if (!is_finite(d) || !is_finite(scale)) return true;  // overflow never means "no candidate"
   return !(d > rho + s.r + S(64) * eps<S>() * scale);  // NaN -> may touch
 }
 
@@ -54,7 +55,7 @@ inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
 template <class S>
 inline S capsule_sphere_gap(const Vec3<S>& a, const Vec3<S>& b, S rho, const BoundingSphere<S>& s) {
   const S g = point_segment_distance(s.c, a, b) - rho - s.r;
-  return g > S(0) ? g : S(0);
+  return (g > S(0) && is_finite(g)) ? g : S(0);  // overflow -> 0 (never prunes)
 }
 
 template <class S>
@@ -100,14 +101,26 @@ inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::s
   return gjk_separation(g);
 }
 
-// Zone of one (sub-)link at scale k; NonFinite if it overflows (callers treat as collision).
+// Domain of a zone (docs/safety-domain.md): every support point within kMaxZoneExtent per
+// component, i.e. |o_i| + R <= kMaxZoneExtent at both ends (pieces of ExactZone lie between).
+template <class S>
+inline bool zone_in_domain(const DangerZone<S>& z) {
+  const S lim = S(kMaxZoneExtent);
+  return z.o_a.template lpNorm<Eigen::Infinity>() + z.R_a <= lim &&
+         z.o_b.template lpNorm<Eigen::Infinity>() + z.R_b <= lim;  // NaN -> false
+}
+
+// Zone of one (sub-)link at scale k; NonFinite if it overflows, OutOfRange if k < 0 or it leaves
+// the zone domain (callers treat every status but Ok as collision).
 template <class S>
 inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
   z.o_a = l.r_a + k * l.v_a;
   z.o_b = l.r_b + k * l.v_b;
   z.R_a = k * l.v_a.norm();
   z.R_b = k * l.v_b.norm();
-  return z.validate();
+  const Status st = z.validate();
+  if (st != Status::Ok) return st;
+  return (k >= S(0) && zone_in_domain(z)) ? Status::Ok : Status::OutOfRange;
 }
 
 }  // namespace search_detail
