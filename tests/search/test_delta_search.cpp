@@ -211,7 +211,7 @@ TEST(DeltaSearch, InvalidInputsGiveErrorAndZero) {
 
 TEST(ObstacleSet, CapacityOverflow) {
   auto set = make_set();
-  for (std::size_t i = 0; i < kMaxShapes; ++i) ASSERT_EQ(set->add_point({D(i), 0, 0}), Status::Ok);
+  for (std::size_t i = 0; i < kMaxShapes; ++i) ASSERT_EQ(set->add_point({D(i) / D(64), 0, 0}), Status::Ok);
   EXPECT_EQ(set->add_point({0, 0, 0}), Status::CapacityExceeded);
   EXPECT_EQ(set->add_sphere({0, 0, 0}, 1), Status::CapacityExceeded);
   EXPECT_EQ(set->size(), kMaxShapes);
