@@ -52,7 +52,10 @@ inline double lower_bound(const zoo::Shape<double>& a, const zoo::Shape<double>&
   double sigma = 0.2;
   for (int it = 0; it < 600 && sigma > 1e-11; ++it) {
     const double before = best;
-    consider(best_u + sigma * V(nd(rng), nd(rng), nd(rng)));
+    const double px = nd(rng);  // one statement each: argument order is unspecified
+    const double py = nd(rng);
+    const double pz = nd(rng);
+    consider(best_u + sigma * V(px, py, pz));
     if (!(best > before)) sigma *= 0.93;
   }
   return best;

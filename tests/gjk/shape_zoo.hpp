@@ -82,10 +82,16 @@ class Generator {
   int uint(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng_); }
   V unit() {
     std::normal_distribution<double> n(0.0, 1.0);
-    V d(n(rng_), n(rng_), n(rng_));
+    const double x = n(rng_);  // one statement each: argument order is unspecified
+    const double y = n(rng_);
+    const double z = n(rng_);
+    const V d(x, y, z);
     return d.norm() > 1e-9 ? V(d.normalized()) : V(1, 0, 0);
   }
-  V in_ball(double r) { return unit() * r * std::cbrt(uni(0.0, 1.0)); }
+  V in_ball(double r) {
+    const V u = unit();
+    return u * r * std::cbrt(uni(0.0, 1.0));
+  }
   bool coin(double p) { return uni(0.0, 1.0) < p; }
 
   // A shape of the given kind around c with size ~ scale; degenerate variants ~10 %.
@@ -100,7 +106,11 @@ class Generator {
         x.s.r = degen ? 0.0 : rf(uni(0.2, 1.0) * scale);
         break;
       case Kind::Capsule: {
-        const V h = degen ? V::Zero() : V(unit() * uni(0.2, 1.0) * scale);
+        V h = V::Zero();
+        if (!degen) {
+          const V u = unit();
+          h = u * uni(0.2, 1.0) * scale;
+        }
         x.c.a = rf(c - h);
         x.c.b = rf(c + h);
         x.c.r = (degen && coin(0.5)) ? 0.0 : rf(uni(0.05, 0.6) * scale);
@@ -124,7 +134,8 @@ class Generator {
         break;
       }
       case Kind::Zone: {
-        const V h = V(unit() * uni(0.0, 1.0) * scale);
+        const V u = unit();
+        const V h = u * uni(0.0, 1.0) * scale;
         x.z.o_a = rf(c - h);
         x.z.o_b = rf(c + h);
         if (degen && coin(0.5)) {

@@ -6,6 +6,7 @@
 // contradicts a reference certificate by more than the channel's tolerance band.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +27,7 @@ using V = dz::Vec3<double>;
 #ifdef NDEBUG
 constexpr int kPairs = 100000;  // Release (CI): the full 1e5 pairs, ~20 s on this machine
 #else
-constexpr int kPairs = 20000;   // Debug: same generator and checks, fewer pairs
+constexpr int kPairs = 10000;   // Debug: same generator and checks, fewer pairs (~40 s)
 #endif
 constexpr int kMethods = 7;
 const char* const kMethodName[kMethods] = {"own GJK double distance", "own GJK double intersect",
@@ -105,7 +106,12 @@ void run_pair(const Shape<double>& sa, const Shape<double>& sb, const A& a, cons
   if (exact) st.exact++;
   if (U < 0.0) st.ref_collide++;
   else if (L > 0.0) st.ref_free++;
-  else st.ref_unknown++;
+  else {
+    st.ref_unknown++;
+    if (std::getenv("GJK_XC_UNDECIDED"))
+      std::printf("undecided %s-%s L %.3e U %.3e flat %d/%d\n", zoo::kind_name(sa.kind), zoo::kind_name(sb.kind), L, U,
+                  int(sa.flat), int(sb.flat));
+  }
 
   const bool says[kMethods] = {rd.collides(), ri.collides(), r_f.first.collides(),
                                r_f.second.collides(), cg.collides, cm.collides,
@@ -197,8 +203,11 @@ TEST(GjkCrossCheck, HundredThousandRandomPairs) {
     Shape<double> a = g.make(ka, ca, g.uni(0.05, 0.4));
     Shape<double> b0 = g.make(kb, V::Zero(), g.uni(0.05, 0.4));
     // Place B so that about half of the pairs collide.
-    const double reach = bound_r(a) + bound_r(b0);
-    const V cb = ca + g.unit() * reach * g.uni(0.0, 1.1);
+    // (at least 5 cm, so that point-point pairs are not all coincident; ~1 % still are)
+    const double reach = std::max(0.05, bound_r(a) + bound_r(b0));
+    const V dir = g.unit();
+    const double frac = g.coin(0.01) ? 0.0 : g.uni(0.0, 1.1);
+    const V cb = ca + dir * reach * frac;
     Shape<double> b = b0;
     const V shift = zoo::rf(cb);
     b.p.p = zoo::rf(b.p.p + shift);
