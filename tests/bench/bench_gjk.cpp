@@ -47,8 +47,10 @@ struct QuerySet {
 
 V unit(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  const V d(n(rng), n(rng), n(rng));
-  return d.normalized();
+  const double x = n(rng);  // one statement each: argument order is unspecified
+  const double y = n(rng);
+  const double z = n(rng);
+  return V(x, y, z).normalized();
 }
 
 // Move `shape` along u until it just touches the zone (bisection on the offset, own GJK in
@@ -83,14 +85,21 @@ const QuerySet& queries() {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     for (std::size_t k = 0; k < kScenarios; ++k) {
       Scenario s;
-      const V oa = V(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5) * 2.0;
+      auto uni3 = [&] {
+        const double x = u01(rng);
+        const double y = u01(rng);
+        const double z = u01(rng);
+        return V(x, y, z);
+      };
+      const V oa = (uni3() - V(0.5, 0.5, 0.5)) * 2.0;
       s.z.o_a = oa;
-      s.z.o_b = oa + unit(rng) * (0.2 + 0.5 * u01(rng));
+      const V axis = unit(rng);
+      s.z.o_b = oa + axis * (0.2 + 0.5 * u01(rng));
       s.z.R_a = 0.02 + 0.2 * u01(rng);
       s.z.R_b = 0.02 + 0.2 * u01(rng);
       // Obstacle: 100 points on a random ellipsoid (all extreme), random orientation.
       const V ax = unit(rng), ay = ax.unitOrthogonal(), az = ax.cross(ay);
-      const V ext(0.05 + 0.2 * u01(rng), 0.05 + 0.2 * u01(rng), 0.05 + 0.2 * u01(rng));
+      const V ext = V(0.05, 0.05, 0.05) + 0.2 * uni3();
       const V c0 = s.z.center();
       for (std::size_t i = 0; i < kObstacleVertices; ++i) {
         const V e = unit(rng);
@@ -98,7 +107,8 @@ const QuerySet& queries() {
       }
       place(s.z, s.poly, unit(rng), rng, &shift_poly);
       s.cap.a = c0;
-      s.cap.b = c0 + unit(rng) * (0.1 + 0.3 * u01(rng));
+      const V cap_axis = unit(rng);
+      s.cap.b = c0 + cap_axis * (0.1 + 0.3 * u01(rng));
       s.cap.r = 0.03 + 0.1 * u01(rng);
       place(s.z, s.cap, unit(rng), rng, &shift_cap);
       out.s.push_back(s);
