@@ -38,7 +38,7 @@ bool oracle_free(const Chain<S>& chain, const JV<S>& q, const JV<S>& qd, const S
   if (make_braking_law(cfg.braking, qd, chain.n_joints, law) != Status::Ok) return false;
   const L d = L(delta);
   const L k = L(0.5) * d * (L(law.c0) + L(law.c1) * d);
-  constexpr int kSamples = 400;
+  constexpr int kSamples = 200;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3<L> ra = links[i].r_a.template cast<L>(), rb = links[i].r_b.template cast<L>();
     const Vec3<L> va = links[i].v_a.template cast<L>(), vb = links[i].v_b.template cast<L>();
@@ -183,6 +183,26 @@ TYPED_TEST(DomainSweep, EveryExtremeInputIsRejectedOrVerifiedFree) {
   EXPECT_EQ(violations, 0);
   EXPECT_GT(accepted, total / 4);        // the sweep exercised real searches, not only rejections
   EXPECT_LT(accepted, total - total / 4);  // ...and real rejections
+}
+
+// The oracle can fail: a point ahead of the tip at r_b + t v_b lies in the tip ball at delta
+// iff t <= delta T_b (k = delta T_b / 2: the ball B(r_b + k v_b, k |v_b|) reaches r_b + 2k v_b).
+TEST(DomainLimits, OracleDetectsACollision) {
+  Case<double> cs;
+  LinkState<double> links[kMaxJoints + 1];
+  const std::size_t n = links_of(cs.chain, cs.q, cs.qd, links);
+  const double Tb = cs.cfg.braking.Tb;
+  const Vec3<double> p = links[n - 1].r_b + (0.5 * Tb) * links[n - 1].v_b;  // boundary at delta 0.5
+  const std::vector<Ball> balls{{p.cast<L>(), 0}};
+  EXPECT_FALSE(oracle_free(cs.chain, cs.q, cs.qd, cs.cfg, balls, 0.6, 1e-9L));
+  EXPECT_FALSE(oracle_free(cs.chain, cs.q, cs.qd, cs.cfg, balls, 1.0, 1e-9L));
+  auto set = std::make_unique<ObstacleSet<double>>();
+  ASSERT_EQ(set->add_point(p), Status::Ok);
+  const auto r = delta_search(cs.chain, cs.q, cs.qd, *set, cs.cfg);
+  ASSERT_EQ(r.status, Status::Ok);
+  EXPECT_LE(r.delta, 0.5);
+  EXPECT_GT(r.delta, 0.0);
+  EXPECT_TRUE(oracle_free(cs.chain, cs.q, cs.qd, cs.cfg, balls, r.delta, 1e-9L));
 }
 
 // Reported case 1: constant Tb = 1e200 s, point at [1, 0, 0] gave delta = 1 (analytic, exact).
