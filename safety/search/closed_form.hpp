@@ -11,6 +11,10 @@
 // |v_s| is convex), which gives a CONSERVATIVE K_lo <= K; the true ratio evaluated at the minimiser
 // gives K_hi >= K, so every call reports its own gap [K_lo, K_hi].
 // delta* = min(1, k^-1(beta* K)) with beta* of eq. 17 for thick links (clearance.hpp).
+// Input domain (docs/safety-domain.md, capacities.hpp), the same as the delta-search's: obstacle
+// coordinates <= kMaxCoordinate, sphere radius <= kMaxShapeRadius, clearance <= kMaxClearance,
+// T_b(1) = c0 + c1 <= kMaxBrakingTime, link endpoints <= kMaxCoordinate, endpoint speeds <=
+// kMaxLinkSpeed; outside -> OutOfRange, delta = 0. A non-finite intermediate -> NonFinite, delta = 0.
 #pragma once
 #include <cmath>
 #include <cstddef>
@@ -22,6 +26,7 @@
 #include "safety/kinematics/wire_model.hpp"
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
+#include "safety/search/obstacle_set.hpp"  // in_coordinate_domain (shared with the delta-search)
 
 namespace dz {
 
@@ -102,8 +107,13 @@ inline S ratio_min(const Num& num, const Den& den, const Quadratic<S>& Ncrit, S 
   for (std::size_t i = 0; i < n + 2; ++i) {  // bound: kMaxCandidates + 2
     const S s = i < 2 ? ends[i] : cand[i - 2];
     const S d = den(s);
+    const S p = num(s);
+    // Overflow / NaN in an evaluation is never "unconstrained": report NaN (caller -> NonFinite).
+    // (p / d may still round to +inf for a finite p and a denormal d > 0: a true ratio that large
+    // does not constrain any admissible T_b.)
+    if (!is_finite(d) || !is_finite(p)) return std::numeric_limits<S>::quiet_NaN();
     if (d > S(0)) {
-      const S f = num(s) / d;
+      const S f = p / d;
       if (f < best) { best = f; s_arg = s; }
     }
   }
@@ -185,9 +195,11 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   };
   S p_lo[kMaxSpherePieces], p_hi[kMaxSpherePieces], p_val[kMaxSpherePieces];
   S hi_best = cf_detail::inf<S>();
-  auto true_ratio = [&](S s) {  // any s gives an upper bound of K
+  auto true_ratio = [&](S s) {  // any s gives an upper bound of K; NaN on overflow
     const S b = q_of(s) + rho * vnorm(s);
-    return b > S(0) ? num(s) / b : cf_detail::inf<S>();
+    const S a = num(s);
+    if (!is_finite(b) || !is_finite(a)) return std::numeric_limits<S>::quiet_NaN();
+    return b > S(0) ? a / b : cf_detail::inf<S>();
   };
   const S h = S(1) / S(kSpherePieces);
   std::size_t n = 0;
@@ -196,7 +208,12 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
     p_hi[n] = (j + 1 == kSpherePieces) ? S(1) : S(j + 1) * h;
     S s_arg = p_lo[n];
     p_val[n] = piece(p_lo[n], p_hi[n], s_arg);
-    if (is_finite(p_val[n])) hi_best = std::fmin(hi_best, true_ratio(s_arg));
+    if (std::isnan(p_val[n])) return Status::NonFinite;  // fmin below would drop a NaN
+    if (is_finite(p_val[n])) {
+      const S t = true_ratio(s_arg);
+      if (std::isnan(t)) return Status::NonFinite;
+      hi_best = std::fmin(hi_best, t);
+    }
     ++n;
   }
   // Refinement: split the piece holding the minimum (its chord bound is the loosest that
@@ -213,11 +230,14 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
     S sa = mid, sb = mid;
     const S va = piece(p_lo[w], mid, sa);
     const S vb = piece(mid, p_hi[w], sb);
+    if (std::isnan(va) || std::isnan(vb)) return Status::NonFinite;
     p_lo[n] = mid; p_hi[n] = p_hi[w]; p_val[n] = std::fmax(vb, p_val[w]);
     p_hi[w] = mid; p_val[w] = std::fmax(va, p_val[w]);
     ++n;
-    if (is_finite(va)) hi_best = std::fmin(hi_best, true_ratio(sa));
-    if (is_finite(vb)) hi_best = std::fmin(hi_best, true_ratio(sb));
+    const S ta = is_finite(va) ? true_ratio(sa) : cf_detail::inf<S>();
+    const S tb = is_finite(vb) ? true_ratio(sb) : cf_detail::inf<S>();
+    if (std::isnan(ta) || std::isnan(tb)) return Status::NonFinite;
+    hi_best = std::fmin(hi_best, std::fmin(ta, tb));
   }
   S lo_best = cf_detail::inf<S>();
   for (std::size_t j = 0; j < n; ++j) lo_best = std::fmin(lo_best, p_val[j]);  // bound: kMaxSpherePieces
@@ -244,6 +264,56 @@ struct ClosedFormObstacles {
     return Status::Ok;
   }
 };
+
+// ---- Input domain (docs/safety-domain.md), the delta-search's limits of capacities.hpp. ----
+// Each returns NonFinite for NaN/Inf, OutOfRange beyond a limit (the value at a limit is inside).
+
+// Link endpoints |x_i| <= kMaxCoordinate (per component), endpoint speeds |v| <= kMaxLinkSpeed:
+// the LinkState form of wire_in_domain (wire_model.hpp).
+template <class S>
+inline Status link_in_domain(const LinkState<S>& link) {
+  const Status ls = link.validate();
+  if (ls != Status::Ok) return ls;
+  if (!in_coordinate_domain(link.r_a) || !in_coordinate_domain(link.r_b) ||
+      !(link.v_a.norm() <= S(kMaxLinkSpeed)) || !(link.v_b.norm() <= S(kMaxLinkSpeed)))
+    return Status::OutOfRange;
+  return Status::Ok;
+}
+
+// Point coordinates and sphere centres within kMaxCoordinate, radii within kMaxShapeRadius.
+// All NaN/Inf checks come first so that a NaN is reported as NonFinite whatever its position.
+template <class S>
+inline Status obstacles_in_domain(const ClosedFormObstacles<S>& obs) {
+  const Status os = obs.validate();
+  if (os != Status::Ok) return os;
+  for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes
+    if (!is_finite(obs.points[i])) return Status::NonFinite;
+  }
+  for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
+    const Status ss = obs.spheres[i].validate();
+    if (ss != Status::Ok) return ss;
+  }
+  for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes
+    if (!in_coordinate_domain(obs.points[i])) return Status::OutOfRange;
+  }
+  for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
+    if (!in_coordinate_domain(obs.spheres[i].c) || !(obs.spheres[i].r <= S(kMaxShapeRadius)))
+      return Status::OutOfRange;
+  }
+  return Status::Ok;
+}
+
+// T_b(delta) = c0 + c1 delta (eq. 14): c0, c1 >= 0 and the largest braking time T_b(1) = c0 + c1
+// within kMaxBrakingTime (as the delta-search checks law.c0, law.c1 and law.Tb(1)).
+template <class S>
+inline Status braking_law_in_domain(const BrakingLaw<S>& law) {
+  if (!is_finite(law.c0) || !is_finite(law.c1)) return Status::NonFinite;
+  if (law.c0 < S(0) || law.c1 < S(0)) return Status::OutOfRange;
+  const S tb_max = S(kMaxBrakingTime);
+  if (!(law.c0 <= tb_max) || !(law.c1 <= tb_max) || !(law.Tb(S(1)) <= tb_max))
+    return Status::OutOfRange;
+  return Status::Ok;
+}
 
 template <class S>
 struct ClosedFormResult {
@@ -290,13 +360,14 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   if (bs != Status::Ok) return bs;
   const Status ls = link.validate();
   if (ls != Status::Ok) return ls;
-  for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes (fail safe first)
-    if (!is_finite(obs.points[i])) return Status::NonFinite;
-  }
-  for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
-    const Status ss = obs.spheres[i].validate();
-    if (ss != Status::Ok) return ss;
-  }
+  // Input domain (fail safe first): NaN/Inf of the obstacles, then every limit.
+  const Status ds = obstacles_in_domain(obs);
+  if (ds != Status::Ok) return ds;
+  const Status lds = link_in_domain(link);
+  if (lds != Status::Ok) return lds;
+  const Status bds = braking_law_in_domain(law);
+  if (bds != Status::Ok) return bds;
+  if (!(Delta <= S(kMaxClearance))) return Status::OutOfRange;
   limiting = -1;
   // A link at rest stays at rest for every delta (v = delta v_n = 0): it cannot violate eq. (1)
   // and delta cannot change anything about it, so it does not limit delta (even on contact).
@@ -328,8 +399,15 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
     return Status::Ok;
   }
   // Eq. 18: delta T_b(delta) / beta* <= K  <=>  k(delta) <= beta* K.
-  delta_lo = law.delta_for_product(is_finite(K_lo) ? beta * K_lo : K_lo);
-  delta_hi = law.delta_for_product(is_finite(K_hi) ? beta * K_hi : K_hi);
+  const S lo = law.delta_for_product(is_finite(K_lo) ? beta * K_lo : K_lo);
+  const S hi = law.delta_for_product(is_finite(K_hi) ? beta * K_hi : K_hi);
+  if (!(lo >= S(0) && lo <= S(1)) || !(hi >= S(0) && hi <= S(1))) {  // NaN: never 1
+    delta_lo = delta_hi = S(0);
+    limiting = -1;
+    return Status::NonFinite;
+  }
+  delta_lo = lo;
+  delta_hi = hi;
   return Status::Ok;
 }
 
@@ -341,7 +419,7 @@ inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::siz
                                              const BrakingLaw<S>& law) {
   ClosedFormResult<S> r;
   if (links == nullptr || n_links < 1 || n_links > kMaxLinks) { r.status = Status::InvalidArgument; return r; }
-  const Status os = obs.validate();
+  const Status os = obstacles_in_domain(obs);  // before d_min is computed from them
   if (os != Status::Ok) { r.status = os; return r; }
   r.n_links = n_links;
   S best_lo = S(1), best_hi = S(1);
@@ -384,9 +462,17 @@ inline ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
   std::size_t nl = 0;
   st = link_states(wire, links, nl);
   if (st != Status::Ok) { bad.status = st; return bad; }
+  st = wire_in_domain(wire);  // |O_k| <= kMaxCoordinate, |v_k| <= kMaxLinkSpeed (as delta_search)
+  if (st != Status::Ok) { bad.status = st; return bad; }
   BrakingLaw<S> law;
   st = make_braking_law(braking, qd_n.data(), chain.n_joints, law);
   if (st != Status::Ok) { bad.status = st; return bad; }
+  // As delta_search: T_b and T_r themselves within kMaxBrakingTime (also the unused one); the
+  // law's T_b(1) and the clearances are checked per link by closed_form_link_delta.
+  if (!(braking.Tb <= S(kMaxBrakingTime)) || !(braking.Tr <= S(kMaxBrakingTime))) {
+    bad.status = Status::OutOfRange;
+    return bad;
+  }
   return closed_form_delta(links, nl, chain.clearance, obs, law);
 }
 
