@@ -1,5 +1,10 @@
-// Safety-property shard 2 of 4 (see test_safety_property_impl.hpp). Seeds differ per shard.
+// Safety-property shard DZ_SHARD of 4 (see test_safety_property_impl.hpp). One source, compiled
+// once per shard with -DDZ_SHARD=k (tests/search/CMakeLists.txt); the seeds differ per shard.
 #include "test_safety_property_impl.hpp"
+
+#ifndef DZ_SHARD
+#error "DZ_SHARD must be defined (0..3)"
+#endif
 
 // 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard);
 // a fortieth in Debug builds (unoptimised Eigen is ~50x slower).
@@ -15,6 +20,6 @@
 #define DZ_SAFETY_PROP_FLOAT (6000 / DZ_SAFETY_PROP_SCALE)
 #endif
 
-TEST(SafetyProperty, Shard2) {
-  dz_safety_prop::run_shard(1000u + 2, DZ_SAFETY_PROP_DOUBLE, DZ_SAFETY_PROP_FLOAT);
+TEST(SafetyProperty, Shard) {
+  dz_safety_prop::run_shard(1000u + DZ_SHARD, DZ_SAFETY_PROP_DOUBLE, DZ_SAFETY_PROP_FLOAT);
 }
