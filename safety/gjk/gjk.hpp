@@ -17,6 +17,7 @@
 //  Callers inflate obstacles by T so that Separated implies "not penetrating".
 #pragma once
 #include <cstdint>
+#include <limits>
 
 #include "safety/core/capacities.hpp"
 #include "safety/core/vec.hpp"
@@ -118,21 +119,65 @@ inline void reduce(const SubResult<S>& sub, SimplexStore<S>& s) {
   s.n = sub.n;
 }
 
+// A guess is usable when finite and not (almost) zero; otherwise the cold start is used.
+template <class S>
+inline bool usable_guess(const Vec3<S>* g) {
+  if (g == nullptr) return false;
+  const S nn = g->squaredNorm();  // NaN / overflow / underflow -> cold start
+  return std::isfinite(nn) && nn >= std::numeric_limits<S>::min();
+}
+
 // The GJK loop. Intersect = true exits as soon as a separating axis is found.
+// Warm start (guess != nullptr, usable): the first iteration evaluates the support of A - B in
+// direction guess (a previous certifying axis n, from A towards B): if it separates, that alone
+// certifies the answer (lower bound from the actual support points); otherwise the support
+// point w (a point of A - B) is the starting simplex {w}, v = w, exactly as GJK from any start.
+// The probe counts as iteration 1 (2 support calls), so the cap and the work bound are unchanged.
+// stop_gap (distance mode): the loop may also stop once |v| - v.w/|v| <= stop_gap (coarser
+// than the default), i.e. lower_bound within stop_gap of the upper bound |v| >= d*.
 template <class S, std::uint32_t Cap, bool Intersect, class A, class B>
-GjkResult<S> run(const A& shape_a, const B& shape_b) {
+GjkResult<S> run(const A& shape_a, const B& shape_b, const Vec3<S>* guess = nullptr,
+                 S stop_gap = S(0)) {
   GjkResult<S> res;  // status Degenerate until proven otherwise
   const S tol = gjk_touch_tolerance<S>();
   const S zero_tol = S(0.5) * tol;
-  Vec3<S> v = center<S>(shape_a) - center<S>(shape_b);  // a point of A - B (support.hpp)
-  if (!is_finite(v)) return res;                   // NaN/Inf input: Degenerate (collision)
+  const S abs_gap = stop_gap > S(0.5) * tol ? stop_gap : S(0.5) * tol;  // NaN -> T/2
+  SimplexStore<S> s;
+  Vec3<S> v;
+  std::uint32_t it0 = 0;
+  if (Cap > 0 && usable_guess(guess)) {
+    const Vec3<S> n = *guess;
+    const Vec3<S> pa = support(shape_a, n);
+    const Vec3<S> pb = support(shape_b, Vec3<S>(-n));
+    res.iterations = 1;
+    res.support_calls = 2;
+    const Vec3<S> w = pa - pb;  // support of A - B in direction n = -v
+    if (!is_finite(w)) return res;  // Degenerate (collision)
+    const S vw = -n.dot(w);
+    if (Intersect && vw > S(0)) {  // n separates: h_{A-B}(n) < 0; lower bound vw/|n|
+      res.status = GjkStatus::Separated;
+      res.distance = vw / n.norm();
+      res.lower_bound = res.distance;
+      res.axis = n;
+      return res;
+    }
+    s.w[0] = w;
+    s.a[0] = pa;
+    s.b[0] = pb;
+    s.lambda[0] = S(1);
+    s.n = 1;
+    v = w;
+    it0 = 1;
+  } else {
+    v = center<S>(shape_a) - center<S>(shape_b);  // a point of A - B (support.hpp)
+    if (!is_finite(v)) return res;                // NaN/Inf input: Degenerate (collision)
+  }
   S vv = v.squaredNorm();
-  if (!(vv > zero_tol * zero_tol)) {  // interior points (almost) coincide
+  if (!(vv > zero_tol * zero_tol)) {  // interior points (almost) coincide / w near the origin
     res.status = GjkStatus::Intersecting;
     return res;
   }
-  SimplexStore<S> s;
-  for (std::uint32_t it = 0; it < Cap; ++it) {  // bound: Cap (= kGjkMaxIterations)
+  for (std::uint32_t it = it0; it < Cap; ++it) {  // bound: Cap (= kGjkMaxIterations)
     res.iterations = it + 1;
     const Vec3<S> d = -v;
     const Vec3<S> pa = support(shape_a, d);  // support.hpp: shape.support(d) or fast scan
@@ -153,7 +198,10 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
     }
     const S vn = std::sqrt(vv);
     // Convergence: |v| - vw/|v| <= T/2 + rel |v|; then d* in [vw/|v|, |v|] (v in conv(W)).
-    if (s.n > 0 && (vv - vw) <= (S(0.5) * tol + gjk_rel_tolerance<S>() * vn) * vn) {
+    // Coarse stop (stop_gap > T/2) only with a certified positive lower bound (vw > 0).
+    const S rel = gjk_rel_tolerance<S>() * vn;
+    if (s.n > 0 && ((vv - vw) <= (S(0.5) * tol + rel) * vn ||
+                    (vw > S(0) && (vv - vw) <= (abs_gap + rel) * vn))) {
       res.status = GjkStatus::Separated;
       res.lower_bound = vw > S(0) ? vw / vn : S(0);
       res.distance = Intersect ? res.lower_bound : vn;
@@ -180,7 +228,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b) {
     }
     // No progress (rounding stall, typical of curved contacts near touching): the plane of
     // the last support certifies d* >= vw/|v|. Overlap of at most T/2 reads Separated.
-    if (it > 0 && !(sub.vv < vv)) {
+    if (it > 0 && !(sub.vv < vv)) {  // (warm start: v = w is in the simplex at it = 1)
       const S lb = vw / vn;
       if (lb > -S(0.5) * tol) {
         res.status = GjkStatus::Separated;
@@ -222,6 +270,27 @@ GjkResult<S> gjk_distance(const A& a, const B& b) {
 template <class S, class A, class B>
 GjkResult<S> gjk_intersect(const A& a, const B& b) {
   return gjk_intersect_capped<S, kGjkMaxIterations>(a, b);
+}
+
+// Warm-started variants: guess = a previous certifying axis (GjkResult::axis, from A towards B)
+// or any direction; zero / NaN / Inf guesses fall back to the cold start. The answer never
+// depends on the guess for correctness (only the starting simplex changes).
+template <class S, std::uint32_t Cap, class A, class B>
+GjkResult<S> gjk_intersect_capped(const A& a, const B& b, const Vec3<S>& guess) {
+  return gjk_detail::run<S, Cap, true>(a, b, &guess);
+}
+template <class S, std::uint32_t Cap, class A, class B>
+GjkResult<S> gjk_distance_capped(const A& a, const B& b, const Vec3<S>& guess, S stop_gap) {
+  return gjk_detail::run<S, Cap, false>(a, b, &guess, stop_gap);
+}
+template <class S, class A, class B>
+GjkResult<S> gjk_intersect(const A& a, const B& b, const Vec3<S>& guess) {
+  return gjk_intersect_capped<S, kGjkMaxIterations>(a, b, guess);
+}
+// stop_gap >= 0 (metres): also stop once distance - lower_bound <= stop_gap (0: default test).
+template <class S, class A, class B>
+GjkResult<S> gjk_distance(const A& a, const B& b, const Vec3<S>& guess, S stop_gap = S(0)) {
+  return gjk_distance_capped<S, kGjkMaxIterations>(a, b, guess, stop_gap);
 }
 
 }  // namespace dz

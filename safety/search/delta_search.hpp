@@ -36,6 +36,13 @@ struct SearchConfig {
   // the current min (fewer GJK calls; per_link_delta[i] is then a verified lower bound >= delta).
   bool exact_per_link{true};
   NarrowPhase narrow{NarrowPhase::Gjk};
+  // GJK warm start (Analytic): each (link, obstacle) query starts from the axis that certified
+  // the previous one (gjk.hpp). Same answers (a guess only changes the starting simplex).
+  bool warm_start{true};
+  // DeltaResult::separation is a certified lower bound of the true distance within
+  // separation_precision + 1e-7 (double; float 1e-5) relative of it. Metres, in [0, 1];
+  // 0 = GJK's own precision (T/2 absolute).
+  S separation_precision{S(1e-4)};
 };
 
 template <class S>
@@ -48,7 +55,8 @@ struct DeltaResult {
   int limiting_obstacle{-1};   // its obstacle's input index, -1 if none
   std::uint32_t iterations{0};     // bisection steps, all links
   std::uint32_t support_calls{0};  // GJK support calls (deterministic work counter)
-  S separation{0};  // min distance zones(delta) <-> inflated obstacles, 0 when touching/unknown
+  S separation{0};  // certified lower bound of the min distance zones(delta) <-> inflated
+                    // obstacles (within cfg.separation_precision), 0 when touching/unknown
 };
 
 // Bisection steps for a tolerance: smallest n with 2^-n <= tol, capped by kBisectionMaxSteps.
@@ -144,6 +152,9 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     return fail(Status::InvalidArgument);
   if (cfg.narrow != NarrowPhase::Gjk && cfg.narrow != NarrowPhase::ClosedForm)
     return fail(Status::InvalidArgument);
+  if (!is_finite(cfg.separation_precision)) return fail(Status::NonFinite);
+  if (!(cfg.separation_precision >= S(0) && cfg.separation_precision <= S(1)))
+    return fail(Status::OutOfRange);
   Status st = set.validate();
   if (st != Status::Ok) return fail(st);
   WireModel<S, N> wire;
@@ -173,8 +184,19 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   S current_min = S(1);
   std::uint16_t cand[kMaxShapes];
   std::uint32_t calls = 0;
+  // Warm-start tables (zone_policies.hpp): `cur` for the link being searched, `best` keeps the
+  // table of the link with the smallest bisection result so far (the separation pass uses it).
+  const bool warm = Zone::kWarm && cfg.warm_start;
+  WarmEntry warm_tab[2][Zone::kWarm ? kMaxShapes : 1];
+  WarmEntry* cur_tab = warm_tab[0];
+  WarmEntry* best_tab = warm_tab[1];
+  int best_link = -1;
+  S best_lo = S(1);
+  std::uint32_t best_lo_stamp = 0;  // stamp of the query that verified best_lo (0: none)
+  zone.set_stop_gap(cfg.separation_precision);
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1 <= kMaxLinks
     const LinkState<S>& l = links[i];
+    zone.set_warm(nullptr);
     beta[i] = S(1);
     hit_of[i] = -1;
     res.per_link_delta[i] = S(1);
@@ -197,6 +219,10 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       res.per_link_delta[i] = S(0);
       continue;
     }
+    if (warm) {
+      for (std::size_t j = 0; j < set.size(); ++j) cur_tab[j] = WarmEntry{};  // bound: kMaxShapes
+      zone.set_warm(cur_tab);
+    }
     // Candidates: obstacles that may touch the largest zone searched (nested methods only).
     std::size_t n_cand = 0;
     const bool ok_hi = zone.prepare(l, law.zone_scale(hi0) / beta[i]) == Status::Ok;
@@ -204,30 +230,43 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       if (!Zone::kNested || !ok_hi || zone.may_touch(set.shape(j).bound))
         cand[n_cand++] = static_cast<std::uint16_t>(j);
     int hit = -1;
+    zone.set_stamp(1);  // stamps: 1 = the query at hi0, b + 2 = bisection step b
     if (ok_hi && !zone_collides(zone, set, cand, n_cand, hit, calls)) {
       res.per_link_delta[i] = hi0;
       continue;
     }
     int hit_hi = hit;
     S lo = S(0), hi = hi0;
+    std::uint32_t lo_stamp = 0;
     for (std::uint32_t b = 0; b < steps; ++b) {  // bound: kBisectionMaxSteps
       if (hi - lo <= cfg.tolerance) break;  // shared upper bound: fewer steps needed
       const S mid = lo + S(0.5) * (hi - lo);
       if (!(mid > lo && mid < hi)) break;  // scalar resolution reached
       ++res.iterations;
+      zone.set_stamp(b + 2);
       const bool ok = zone.prepare(l, law.zone_scale(mid) / beta[i]) == Status::Ok;
       if (!ok || zone_collides(zone, set, cand, n_cand, hit, calls)) {  // fail safe
         hi = mid;
         hit_hi = hit;
       } else {
         lo = mid;
+        lo_stamp = b + 2;
         hit = hit_hi;  // retry the limiting obstacle first
       }
     }
     res.per_link_delta[i] = lo;
     hit_of[i] = hit_hi;
     if (lo < current_min) current_min = lo;
+    if (warm && lo < best_lo) {  // keep this link's axes for the separation pass
+      best_lo = lo;
+      best_link = int(i);
+      best_lo_stamp = lo_stamp;
+      WarmEntry* t = best_tab;
+      best_tab = cur_tab;
+      cur_tab = t;
+    }
   }
+  zone.set_warm(nullptr);
   // delta = min_i delta_i; the first link attaining it (if < 1) is the limiting one.
   S delta = S(1);
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1
@@ -247,16 +286,26 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     for (std::size_t n = 0; n < nl && sep > S(0); ++n) {  // bound: N + 1
       const std::size_t i = (first + n) % nl;
       const S k = beta[i] > S(0) ? law.zone_scale(delta) / beta[i] : S(0);
+      const bool own = warm && int(i) == best_link;
+      zone.set_warm(own ? best_tab : nullptr);  // axes at its own lo
+      // Zone at delta == the zone verified at stamp best_lo_stamp: its certified lower bounds hold.
+      const bool reuse = own && best_lo_stamp > 0 && delta == best_lo;
       if (zone.prepare(links[i], k) != Status::Ok) {
         sep = S(0);
         break;
       }
-      for (std::size_t j = 0; j < set.size() && sep > S(0); ++j) {  // bound: kMaxShapes
+      // The limiting obstacle of the limiting link first: sep is then small and prunes the rest.
+      const int h = n == 0 ? hit_of[i] : -1;
+      const std::size_t j0 = h >= 0 && std::size_t(h) < set.size() ? std::size_t(h) : 0;
+      for (std::size_t m = 0; m < set.size() && sep > S(0); ++m) {  // bound: kMaxShapes
+        const std::size_t j = (j0 + m) % set.size();
         if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
+        if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
         sep = std::fmin(sep, zone.distance(set, j, calls));
       }
     }
   }
+  zone.set_warm(nullptr);
   // No obstacle: +inf. Not computed: 0 (unknown reads as touching, the pessimistic value).
   if (set.empty())
     res.separation = std::numeric_limits<S>::infinity();

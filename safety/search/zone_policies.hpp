@@ -26,6 +26,25 @@ namespace dz {
 // i.e. residual <= T_b* delta |v_b - v_a| / (4K). WCET: every exact zone query is K GJK calls.
 inline constexpr std::size_t kExactPieces = 32;
 
+// GJK warm start (gjk.hpp): per obstacle of one link, the last certifying axis, stored in float
+// (only a starting direction: its rounding cannot change any answer; zero = none, cold start),
+// its certified lower bound (rounded down to float) and the stamp of the query that produced it.
+// run_search keeps two tables of kMaxShapes entries (2 x 512 x 20 B = 20 KiB of stack).
+using WarmAxis = Eigen::Matrix<float, 3, 1>;
+struct WarmEntry {
+  WarmAxis axis{WarmAxis::Zero()};
+  float lb{0.0f};            // certified lower bound of the distance at query `stamp`
+  std::uint32_t stamp{0};    // 0 = none
+};
+// Round a non-negative lower bound down to float (stays a lower bound).
+template <class S>
+inline float lower_bound_to_float(S lb) {
+  if (!(lb > S(0))) return 0.0f;
+  float f = static_cast<float>(lb);
+  if (!(static_cast<S>(f) <= lb)) f = std::nextafter(f, 0.0f);
+  return std::isfinite(f) ? f : std::numeric_limits<float>::max();
+}
+
 namespace search_detail {
 
 // Distance from p to segment [a, b].
@@ -75,28 +94,45 @@ inline bool is_swept(const ObstacleShape<S>& s) {
   return s.kind == ObstacleKind::Point || s.kind == ObstacleKind::Sphere ||
          s.kind == ObstacleKind::Capsule;
 }
+// warm (optional, in/out): GJK starting direction; replaced by the certifying axis when Separated.
 template <class S>
 inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
-                          bool closed_form, std::uint32_t& calls) {
+                          bool closed_form, std::uint32_t& calls, WarmEntry* warm = nullptr,
+                          std::uint32_t stamp = 0) {
   const ObstacleShape<S>& s = set.shape(j);
   if (closed_form && is_swept(s)) {
     calls += 2;
     return !(round_cone_capsule_gap(z, s.a, s.b, s.radius) > round_cone_capsule_slack(z, s.a, s.b, s.radius));
   }
-  const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
+  if (warm == nullptr) {
+    const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
+    calls += g.support_calls;
+    return gjk_collides(g);
+  }
+  const Vec3<S> guess = warm->axis.template cast<S>();
+  const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j}, guess);
   calls += g.support_calls;
+  if (!gjk_collides(g)) {
+    warm->axis = g.axis.template cast<float>();
+    warm->lb = lower_bound_to_float(gjk_separation(g));
+    warm->stamp = stamp;
+  }
   return gjk_collides(g);
 }
+// Certified lower bound of the distance. stop_gap: GJK may stop once its upper and lower bounds
+// are within stop_gap (the result is then within stop_gap + rel of the true distance).
 template <class S>
 inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
-                       bool closed_form, std::uint32_t& calls) {
+                       bool closed_form, std::uint32_t& calls, const WarmEntry* warm = nullptr,
+                       S stop_gap = S(0)) {
   const ObstacleShape<S>& s = set.shape(j);
   if (closed_form && is_swept(s)) {
     calls += 2;
     const S g = round_cone_capsule_gap(z, s.a, s.b, s.radius) - round_cone_capsule_slack(z, s.a, s.b, s.radius);
     return g > S(0) ? g : S(0);
   }
-  const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j});
+  const Vec3<S> guess = warm != nullptr ? Vec3<S>(warm->axis.template cast<S>()) : Vec3<S>::Zero();
+  const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j}, guess, stop_gap);
   calls += g.support_calls;
   return gjk_separation(g);
 }
@@ -132,6 +168,13 @@ struct AnalyticZone {
   DangerZone<S> z{};
   S rho{0};  // broad capsule [o_a, o_b] radius
   bool closed_form{false};  // NarrowPhase::ClosedForm for swept obstacles
+  WarmEntry* warm{nullptr};  // warm-start table (kMaxShapes entries) or nullptr (cold GJK)
+  std::uint32_t stamp{0};    // stamp written to the table by collides()
+  S stop_gap{0};             // distance(): GJK stop gap (SearchConfig::separation_precision)
+  static constexpr bool kWarm = true;
+  void set_warm(WarmEntry* w) { warm = w; }
+  void set_stamp(std::uint32_t s) { stamp = s; }
+  void set_stop_gap(S g) { stop_gap = g; }
 
   Status prepare(const LinkState<S>& l, S k) {
     const Status st = search_detail::scaled_zone(l, k, z);
@@ -145,10 +188,12 @@ struct AnalyticZone {
     return search_detail::capsule_sphere_gap(z.o_a, z.o_b, rho, b);
   }
   bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
-    return search_detail::cone_collides(z, set, j, closed_form, calls);
+    return search_detail::cone_collides(z, set, j, closed_form, calls,
+                                        warm != nullptr ? warm + j : nullptr, stamp);
   }
   S distance(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
-    return search_detail::cone_distance(z, set, j, closed_form, calls);
+    return search_detail::cone_distance(z, set, j, closed_form, calls,
+                                        warm != nullptr ? warm + j : nullptr, stop_gap);
   }
 };
 
@@ -163,6 +208,11 @@ struct SampledZone {
   Hull hull{};
   Vec3<S> a{Vec3<S>::Zero()}, b{Vec3<S>::Zero()};
   S rho{0};
+  S stop_gap{0};
+  static constexpr bool kWarm = false;
+  void set_warm(WarmEntry*) {}
+  void set_stamp(std::uint32_t) {}
+  void set_stop_gap(S g) { stop_gap = g; }
 
   Status prepare(const LinkState<S>& l, S k) {
     DangerZone<S> z;
@@ -189,7 +239,8 @@ struct SampledZone {
     return search_detail::gjk_collides(g);
   }
   S distance(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
-    const GjkResult<S> g = gjk_distance<S>(hull, ObstacleView<S>{&set, j});
+    const GjkResult<S> g =
+        gjk_distance<S>(hull, ObstacleView<S>{&set, j}, Vec3<S>(Vec3<S>::Zero()), stop_gap);
     calls += g.support_calls;
     return search_detail::gjk_separation(g);
   }
@@ -205,6 +256,11 @@ struct ExactZone {
   DangerZone<S> whole{};
   S rho{0};
   bool closed_form{false};
+  S stop_gap{0};
+  static constexpr bool kWarm = false;
+  void set_warm(WarmEntry*) {}
+  void set_stamp(std::uint32_t) {}
+  void set_stop_gap(S g) { stop_gap = g; }
 
   Status prepare(const LinkState<S>& l, S k) {
     Status st = search_detail::scaled_zone(l, k, whole);
@@ -248,7 +304,8 @@ struct ExactZone {
     for (std::size_t i = 0; i < kExactPieces; ++i) {  // bound: kExactPieces
       if (search_detail::capsule_sphere_gap(piece[i].o_a, piece[i].o_b, piece_rho[i], bs) >= best)
         continue;
-      best = std::fmin(best, search_detail::cone_distance(piece[i], set, j, closed_form, calls));
+      best = std::fmin(best, search_detail::cone_distance(piece[i], set, j, closed_form, calls,
+                                                          nullptr, stop_gap));
       if (!(best > S(0))) return S(0);
     }
     return best;
@@ -265,6 +322,10 @@ struct CustomZone {
   static constexpr std::uint32_t kPieces = 1;
   Collider* collider{nullptr};
   AnalyticZone<S> analytic{};
+  static constexpr bool kWarm = false;
+  void set_warm(WarmEntry*) {}
+  void set_stamp(std::uint32_t) {}
+  void set_stop_gap(S g) { analytic.set_stop_gap(g); }
 
   Status prepare(const LinkState<S>& l, S k) { return analytic.prepare(l, k); }
   bool may_touch(const BoundingSphere<S>&) const { return true; }

@@ -137,7 +137,9 @@ Fixture<S>& fixture() {
   return f;
 }
 
-enum class Pipe { Analytic, AnalyticShared, AnalyticCf, AnalyticCfShared, Sampled, Exact, Libccd };
+// AnalyticCold: the default configuration before the warm start (warm_start = false,
+// separation_precision = 0, i.e. the previous algorithm), for the before/after ratio.
+enum class Pipe { Analytic, AnalyticCold, AnalyticNoSep, AnalyticShared, AnalyticCf, AnalyticCfShared, Sampled, Exact, Libccd };
 
 template <class S>
 DeltaResult<S> run(Fixture<S>& f, Pipe p, const ObstacleSet<S>& set, std::size_t k,
@@ -145,6 +147,11 @@ DeltaResult<S> run(Fixture<S>& f, Pipe p, const ObstacleSet<S>& set, std::size_t
   (void)ccd;
   SearchConfig<S> c = f.cfg;
   if (p == Pipe::AnalyticShared || p == Pipe::AnalyticCfShared) c.exact_per_link = false;
+  if (p == Pipe::AnalyticNoSep) c.compute_separation = false;
+  if (p == Pipe::AnalyticCold) {
+    c.warm_start = false;
+    c.separation_precision = S(0);
+  }
   if (p == Pipe::AnalyticCf || p == Pipe::AnalyticCfShared) c.narrow = NarrowPhase::ClosedForm;
   if (p == Pipe::Sampled) c.method = ZoneMethod::Sampled;
   if (p == Pipe::Exact) c.method = ZoneMethod::Exact;
@@ -180,16 +187,21 @@ void BM_Ratio(benchmark::State& state, bool tri) {
   Fixture<S>& f = fixture<S>();
   const ObstacleSet<S>& set = tri ? *f.triangles : *f.capsules;
   PipelineCollider ccd(set);
-  std::vector<double> ta, tf, ts, tl;
+  std::vector<double> ta, tc, tf, ts, tl;
   for (auto _ : state) {
     for (std::size_t k = 0; k < kStates; ++k) {
-      for (Pipe p : {Pipe::Analytic, Pipe::AnalyticCfShared, Pipe::Sampled, Pipe::Libccd}) {
+      for (Pipe p : {Pipe::Analytic, Pipe::AnalyticCold, Pipe::AnalyticCfShared, Pipe::Sampled,
+                     Pipe::Libccd}) {
         const auto t0 = std::chrono::steady_clock::now();
         const DeltaResult<S> r = run(f, p, set, k, &ccd);
         const auto t1 = std::chrono::steady_clock::now();
         benchmark::DoNotOptimize(r.delta);
         const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-        (p == Pipe::Analytic ? ta : p == Pipe::AnalyticCfShared ? tf : p == Pipe::Sampled ? ts : tl)
+        (p == Pipe::Analytic           ? ta
+         : p == Pipe::AnalyticCold     ? tc
+         : p == Pipe::AnalyticCfShared ? tf
+         : p == Pipe::Sampled          ? ts
+                                       : tl)
             .push_back(us);
       }
     }
@@ -205,6 +217,9 @@ void BM_Ratio(benchmark::State& state, bool tri) {
   const double ma = median(ta), ms = median(ts), ml = median(tl);
   state.counters["analytic_median_us"] = ma;
   state.counters["analytic_p99_us"] = p99(ta);
+  const double mc = median(tc);
+  state.counters["cold_median_us"] = mc;  // default before the warm start (AnalyticCold)
+  state.counters["ratio_cold_over_analytic"] = mc / ma;
   state.counters["sampled_median_us"] = ms;
   state.counters["libccd_median_us"] = ml;
   state.counters["ratio_sampled_over_analytic"] = ms / ma;
@@ -216,6 +231,10 @@ void BM_Ratio(benchmark::State& state, bool tri) {
 }
 
 void BM_Capsules_Analytic(benchmark::State& s) { BM_Delta<double>(s, Pipe::Analytic, false); }
+void BM_Capsules_AnalyticCold(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticCold, false); }
+void BM_Capsules_AnalyticNoSeparation(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticNoSep, false); }
+void BM_Capsules_AnalyticColdFloat(benchmark::State& s) { BM_Delta<float>(s, Pipe::AnalyticCold, false); }
+void BM_Triangles_AnalyticCold(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticCold, true); }
 void BM_Capsules_AnalyticShared(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticShared, false); }
 void BM_Capsules_AnalyticClosedForm(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticCf, false); }
 void BM_Capsules_AnalyticClosedFormShared(benchmark::State& s) { BM_Delta<double>(s, Pipe::AnalyticCfShared, false); }
@@ -232,15 +251,19 @@ void BM_Capsules_Ratio(benchmark::State& s) { BM_Ratio<double>(s, false); }
 void BM_Triangles_Ratio(benchmark::State& s) { BM_Ratio<double>(s, true); }
 
 BENCHMARK(BM_Capsules_Analytic);
+BENCHMARK(BM_Capsules_AnalyticCold);
+BENCHMARK(BM_Capsules_AnalyticNoSeparation);
 BENCHMARK(BM_Capsules_AnalyticShared);
 BENCHMARK(BM_Capsules_AnalyticClosedForm);
 BENCHMARK(BM_Capsules_AnalyticClosedFormShared);
 BENCHMARK(BM_Capsules_AnalyticClosedFormSharedFloat);
 BENCHMARK(BM_Capsules_AnalyticFloat);
+BENCHMARK(BM_Capsules_AnalyticColdFloat);
 BENCHMARK(BM_Capsules_Sampled);
 BENCHMARK(BM_Capsules_Exact);
 BENCHMARK(BM_Capsules_SampledLibccd);
 BENCHMARK(BM_Triangles_Analytic);
+BENCHMARK(BM_Triangles_AnalyticCold);
 BENCHMARK(BM_Triangles_AnalyticShared);
 BENCHMARK(BM_Triangles_Sampled);
 BENCHMARK(BM_Triangles_SampledLibccd);

@@ -5,3 +5,4 @@ dz_add_test(test_gjk_crosscheck test_gjk_crosscheck.cpp ${PROJECT_SOURCE_DIR}/si
 target_link_libraries(test_gjk_crosscheck PRIVATE PkgConfig::CCD)
 dz_add_test(test_ccd_adapter test_ccd_adapter.cpp ${PROJECT_SOURCE_DIR}/sim/lib/ccd_adapter.cpp)
 target_link_libraries(test_ccd_adapter PRIVATE PkgConfig::CCD)
+dz_add_test(test_gjk_warm test_gjk_warm.cpp)
