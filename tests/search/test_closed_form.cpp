@@ -77,7 +77,7 @@ TEST(ClosedForm, HandComputedPoint) {
   // Behind the link (moving away): unconstrained.
   const Vec3<double> q(0.5, -1, 0);
   ClosedFormObstacles<double> ob{&q, 1, nullptr, 0};
-  EXPECT_DOUBLE_EQ(link_delta(l, ob, constant(100.0)), 1.0);
+  EXPECT_DOUBLE_EQ(link_delta(l, ob, constant(10.0)), 1.0);  // 10 s = kMaxBrakingTime
 }
 
 TEST(ClosedForm, HandComputedSphere) {

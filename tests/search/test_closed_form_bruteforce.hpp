@@ -1,6 +1,7 @@
 // Brute-force references for the closed form (test-only, double precision): dense sampling of s
 // with a golden-section polish around the best sample, then bisection in delta.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -87,6 +88,12 @@ inline LinkState<double> rand_link(std::mt19937& rng) {
   const double gain = std::exp(std::log(0.5) + (std::log(20.0) - std::log(0.5)) * P(rng));
   l.v_a *= gain;
   l.v_b *= gain;
+  // Stay inside the core's input domain (kMaxLinkSpeed = 100 m/s, docs/safety-domain.md).
+  const double vmax = std::max(l.v_a.norm(), l.v_b.norm());
+  if (vmax > 90.0) {
+    l.v_a *= 90.0 / vmax;
+    l.v_b *= 90.0 / vmax;
+  }
   return l;
 }
 
