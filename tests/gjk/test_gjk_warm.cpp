@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <random>
 
 #include "safety/gjk/gjk.hpp"
 #include "tests/gjk/reference.hpp"
@@ -179,6 +181,68 @@ TEST(GjkWarmStart, ProbeCountsAsAnIteration) {
   EXPECT_NEAR(s.lower_bound, 2.0, 1e-12);
   const auto w = dz::gjk_intersect_capped<double, 1>(a, c, V(-1, 0, 0));  // wrong side
   EXPECT_TRUE(w.collides());
+}
+
+}  // namespace
+
+// The delta-search with and without warm start / coarse separation (SearchConfig::warm_start,
+// separation_precision) on random Comau states vs random capsule crowds: the same delta
+// (answers differ only inside GJK's touch band, which these scenes do not hit), and the warm
+// separation is a lower bound within separation_precision of the cold one.
+#include "safety/kinematics/presets.hpp"
+#include "safety/search/delta_search.hpp"
+
+namespace {
+
+TEST(GjkWarmStart, DeltaSearchSameDeltaAndSeparationWithinPrecision) {
+  using D = double;
+  dz::DhChain<D, dz::kMaxJoints> chain;
+  ASSERT_EQ(dz::make_preset(dz::Preset::ComauSmartSix, chain), dz::Status::Ok);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<D> u(-1, 1);
+  dz::SearchConfig<D> warm;
+  warm.braking.mode = dz::BrakingPolicy<D>::Constant;
+  warm.braking.Tb = 0.2823;
+  dz::SearchConfig<D> cold = warm;
+  cold.warm_start = false;
+  cold.separation_precision = 0.0;
+  int same = 0, scaled = 0, n = 0;
+  long calls_w = 0, calls_c = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    auto set = std::make_unique<dz::ObstacleSet<D>>(dz::gjk_touch_tolerance<D>());
+    for (int k = 0; k < 15; ++k) {
+      const V a(1.2 + 0.6 * u(rng), 0.8 * u(rng), 0.9 + 0.8 * u(rng));
+      const V b = a + 0.3 * V(u(rng), u(rng), u(rng));
+      ASSERT_EQ(set->add_capsule(a, b, 0.05 + 0.05 * (u(rng) + 1), 0.05, k), dz::Status::Ok);
+    }
+    for (int s = 0; s < 10; ++s) {
+      dz::JointVector<D, dz::kMaxJoints> q = dz::JointVector<D, dz::kMaxJoints>::Zero(), qd = q;
+      for (int j = 0; j < 6; ++j) {
+        q[j] = 0.8 * u(rng);
+        qd[j] = 0.6 * u(rng) * chain.qd_max[j];
+      }
+      const auto rw = dz::delta_search(chain, q, qd, *set, warm);
+      const auto rc = dz::delta_search(chain, q, qd, *set, cold);
+      ASSERT_EQ(rw.status, dz::Status::Ok);
+      ASSERT_EQ(rc.status, dz::Status::Ok);
+      ++n;
+      calls_w += rw.support_calls;
+      calls_c += rc.support_calls;
+      if (rc.delta > 0.0 && rc.delta < 1.0) ++scaled;
+      if (rw.delta == rc.delta) {
+        ++same;
+        // Both are certified lower bounds; cold's is within T of the truth, warm's within
+        // separation_precision + rel.
+        EXPECT_LE(rw.separation, rc.separation + 2.0 * dz::gjk_touch_tolerance<D>()) << scene << " " << s;
+        EXPECT_GE(rw.separation, rc.separation - warm.separation_precision - 1e-6) << scene << " " << s;
+      }
+    }
+  }
+  std::printf("delta-search: %d queries (%d scaled), same delta %d; support calls warm %.1f cold %.1f\n",
+              n, scaled, same, double(calls_w) / n, double(calls_c) / n);
+  EXPECT_GT(scaled, n / 4);
+  EXPECT_EQ(same, n);
+  EXPECT_LT(calls_w, calls_c);
 }
 
 }  // namespace
