@@ -42,7 +42,7 @@ struct SearchConfig {
   // DeltaResult::separation is a certified lower bound of the true distance within
   // separation_precision + 1e-7 (double; float 1e-5) relative of it. Metres, in [0, 1];
   // 0 = GJK's own precision (T/2 absolute).
-  S separation_precision{S(1e-4)};
+  S separation_precision{S(5e-6)};
 };
 
 template <class S>
