@@ -37,15 +37,7 @@ struct ExactMesh {
   S beta() const { return beta_; }
   bool built() const { return built_; }
   // Convenience for convex-hull style users (a support mapping of the mesh's convex hull).
-  Vec3<S> support(const Vec3<S>& d) const {
-    std::size_t best = 0;
-    S best_dot = d.dot(vertex[0]);
-    for (std::size_t i = 1; i < kVertices; ++i) {  // bound: kVertices
-      const S v = d.dot(vertex[i]);
-      if (v > best_dot) { best_dot = v; best = i; }
-    }
-    return vertex[best];
-  }
+  Vec3<S> support(const Vec3<S>& d) const { return vertex[argmax_dot(vertex, kVertices, d)]; }
   Vec3<S> center() const { return S(0.5) * (vertex[0] + vertex[kVertices - 1]); }
 
  private:

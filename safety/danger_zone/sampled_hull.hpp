@@ -45,15 +45,7 @@ struct SampledHull {
   // O(kVertices), no allocation. On error the hull is left in a safe "empty" state (built() false).
   Status build(const DangerZone<S>& z);
 
-  Vec3<S> support(const Vec3<S>& d) const {
-    std::size_t best = 0;
-    S best_dot = d.dot(vertex[0]);
-    for (std::size_t i = 1; i < kVertices; ++i) {  // bound: kVertices
-      const S v = d.dot(vertex[i]);
-      if (v > best_dot) { best_dot = v; best = i; }
-    }
-    return vertex[best];
-  }
+  Vec3<S> support(const Vec3<S>& d) const { return vertex[argmax_dot(vertex, kVertices, d)]; }
   Vec3<S> center() const { return center_; }
   BoundingSphere<S> bounding_sphere() const { return bsphere_; }
   static const std::uint16_t (&triangles())[kTriangles][3] {

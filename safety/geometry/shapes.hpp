@@ -25,6 +25,19 @@ inline Vec3<S> unit_or_zero(const Vec3<S>& d) {
   return n > S(0) ? Vec3<S>(d / n) : Vec3<S>(Vec3<S>::Zero());
 }
 
+// Index of the vertex maximising d.v (lowest index on ties): the support mapping of the convex
+// hull of v[0..n). Precondition n >= 1; the caller's capacity bounds n.
+template <class S>
+inline std::size_t argmax_dot(const Vec3<S>* v, std::size_t n, const Vec3<S>& d) {
+  std::size_t best = 0;
+  S best_dot = d.dot(v[0]);
+  for (std::size_t i = 1; i < n; ++i) {  // bound: n <= the caller's vertex capacity
+    const S t = d.dot(v[i]);
+    if (t > best_dot) { best_dot = t; best = i; }
+  }
+  return best;
+}
+
 template <class S>
 struct Point {
   Vec3<S> p{Vec3<S>::Zero()};
@@ -103,15 +116,7 @@ struct ConvexPolytope {
     v[n++] = p;
     return Status::Ok;
   }
-  Vec3<S> support(const Vec3<S>& d) const {
-    std::size_t best = 0;
-    S best_dot = d.dot(v[0]);
-    for (std::size_t i = 1; i < n; ++i) {  // bound: n <= Capacity
-      const S t = d.dot(v[i]);
-      if (t > best_dot) { best_dot = t; best = i; }
-    }
-    return v[best];
-  }
+  Vec3<S> support(const Vec3<S>& d) const { return v[argmax_dot(v, n, d)]; }  // n <= Capacity
   Vec3<S> center() const {
     Vec3<S> c = Vec3<S>::Zero();
     for (std::size_t i = 0; i < n; ++i) c += v[i];

@@ -160,16 +160,7 @@ class ObstacleSet {
       }
       case ObstacleKind::Polytope: {
         const Vec3<S>* v = pool_ + s.first;
-        std::size_t best = 0;
-        S best_dot = d.dot(v[0]);
-        for (std::size_t k = 1; k < s.count; ++k) {  // bound: kMaxPolytopeVertices
-          const S t = d.dot(v[k]);
-          if (t > best_dot) {
-            best_dot = t;
-            best = k;
-          }
-        }
-        return v[best] + s.inflate * u;
+        return v[argmax_dot(v, s.count, d)] + s.inflate * u;  // s.count <= kMaxPolytopeVertices
       }
     }
     return s.a;  // unreachable for a valid kind
