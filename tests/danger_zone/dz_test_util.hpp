@@ -119,7 +119,7 @@ double winding_number(const Mesh& m, const V3& p) {
 
 template <class Mesh>
 double support_value(const Mesh& m, const V3& d) {
-  double best = -INFINITY;
+  double best = -HUGE_VAL;
   for (std::size_t i = 0; i < Mesh::kVertices; ++i)
     best = std::fmax(best, d.dot(m.vertex[i].template cast<double>()));
   return best;

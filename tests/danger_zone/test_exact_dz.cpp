@@ -12,7 +12,7 @@ namespace {
 using dzt::V3;
 
 double brute_min_g(const dzt::Case& c, const V3& p, int n) {
-  double best = INFINITY;
+  double best = HUGE_VAL;
   for (int i = 0; i <= n; ++i) {
     const double s = static_cast<double>(i) / n;
     best = std::fmin(best, (p - dzt::o_s(c, s)).norm() - dzt::R_s(c, s));
@@ -108,8 +108,8 @@ TEST(ExactDz, ZeroVelocityIsTheSegment) {
 TEST(ExactDz, NonFiniteInputIsAnError) {
   dzt::Case c;
   dz::DzDistance<double> d;
-  EXPECT_EQ(dz::exact_dz_distance(c.link, c.Tb, c.delta, V3(NAN, 0, 0), d), dz::Status::NonFinite);
-  c.link.v_a.z() = INFINITY;
+  EXPECT_EQ(dz::exact_dz_distance(c.link, c.Tb, c.delta, V3(std::nan(""), 0, 0), d), dz::Status::NonFinite);
+  c.link.v_a.z() = HUGE_VAL;
   EXPECT_EQ(dz::exact_dz_distance(c.link, c.Tb, c.delta, V3(0, 0, 0), d), dz::Status::NonFinite);
   c.link.v_a.z() = 0;
   EXPECT_EQ(dz::exact_dz_distance(c.link, -0.1, c.delta, V3(0, 0, 0), d), dz::Status::OutOfRange);

@@ -217,13 +217,13 @@ TEST(ExactMesh, NonFiniteAndInconsistentInputsAreErrors) {
   Mesh m;
   ASSERT_EQ(m.build(z, l, 0.3, 1.0), dz::Status::Ok);
   dz::LinkState<double> bad = l;
-  bad.r_a.x() = NAN;
+  bad.r_a.x() = std::nan("");
   EXPECT_EQ(m.build(z, bad, 0.3, 1.0), dz::Status::NonFinite);
   EXPECT_FALSE(m.built());
-  EXPECT_EQ(m.build(z, l, INFINITY, 1.0), dz::Status::NonFinite);
+  EXPECT_EQ(m.build(z, l, HUGE_VAL, 1.0), dz::Status::NonFinite);
   EXPECT_EQ(m.build(z, l, 0.3, 2.0), dz::Status::OutOfRange);
   dz::DangerZone<double> zb = z;
-  zb.R_b = NAN;
+  zb.R_b = std::nan("");
   EXPECT_EQ(m.build(zb, l, 0.3, 1.0), dz::Status::NonFinite);
   EXPECT_EQ(m.build(z, l, 0.2, 1.0), dz::Status::InvalidArgument);  // z is of another Tb
 }
@@ -249,8 +249,8 @@ TEST(ExactMesh, FloatBuildIsConservative) {
     cf.link.r_b = lf.r_b.cast<double>();
     cf.link.v_a = lf.v_a.cast<double>();
     cf.link.v_b = lf.v_b.cast<double>();
-    cf.Tb = Tb;
-    cf.delta = delta;
+    cf.Tb = double(Tb);
+    cf.delta = double(delta);
     for (const V3& p : points_on_zone(cf, g, 2)) EXPECT_GT(dzt::winding_number(m, p), 0.5) << i;
   }
 }

@@ -269,7 +269,7 @@ TEST(SampledHull, NonFiniteInputIsAnError) {
   z.R_b = 0.1;
   ASSERT_EQ(h.build(z), dz::Status::Ok);
   EXPECT_TRUE(h.built());
-  for (double bad : {NAN, INFINITY, -INFINITY}) {
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
     dz::DangerZone<double> b = z;
     b.o_a.y() = bad;
     EXPECT_EQ(h.build(b), dz::Status::NonFinite);

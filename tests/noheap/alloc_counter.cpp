@@ -21,9 +21,11 @@
 namespace {
 std::atomic<bool> g_armed{false};
 std::atomic<std::size_t> g_count{0};
+#if DZ_ALLOC_HOOK
 inline void note() {
   if (g_armed.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
+#endif
 }  // namespace
 
 namespace dz::test {

@@ -391,7 +391,7 @@ TEST(DeltaSearch, FloatAgreesWithDouble) {
     for (int k = 0; k < 4; ++k) {
       const float x = float(0.9 * u(rng)), y = float(0.9 * u(rng)), z = float(0.7 + 0.6 * u(rng));
       const float rr = float(0.05 + 0.1 * (u(rng) + 1) / 2);
-      ASSERT_EQ(sd->add_sphere({x, y, z}, rr), Status::Ok);
+      ASSERT_EQ(sd->add_sphere({double(x), double(y), double(z)}, double(rr)), Status::Ok);
       ASSERT_EQ(sf->add_sphere({x, y, z}, rr), Status::Ok);
     }
     const auto rd = delta_search(cd, qd_, vd_, *sd, config<double>());
