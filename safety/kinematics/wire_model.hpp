@@ -19,6 +19,21 @@ struct WireModel {
   std::size_t n_joints{0};
   Vec3<S> joint_axis[N]{};             // unit axis w_j of joint j (0-based)
   Vec3<S> joint_point[N]{};            // a point p_j on that axis
+  // Eigen's fixed-size default constructor leaves the coefficients UNINITIALISED, so the `{}`
+  // above does not zero these arrays: a frame never written (k >= n_frames, or O0 / v0 of a
+  // hand-built model) would hold indeterminate values, and reading them is undefined behaviour
+  // (clang folded wire_in_domain's comparisons on them to OutOfRange; docs/numerics.md). Zero
+  // every entry here so that a default WireModel is the all-zero model, on every compiler.
+  WireModel() {
+    for (std::size_t k = 0; k < N + 2; ++k) {  // bound: N + 2 (= kMaxFrames for the preset)
+      origin[k].setZero();
+      velocity[k].setZero();
+    }
+    for (std::size_t j = 0; j < N; ++j) {  // bound: N (= kMaxJoints for the preset)
+      joint_axis[j].setZero();
+      joint_point[j].setZero();
+    }
+  }
   // Jacobian column of origin k w.r.t. joint j (0-based): zero if joint j does not move O_k.
   Vec3<S> jacobian(std::size_t k, std::size_t j) const {
     if (j >= n_joints || k >= n_frames || k < j + 1) return Vec3<S>::Zero();

@@ -4,8 +4,10 @@
 // kMaxZoneExtent counts as a collision. Regression of the FAIL-UNSAFE reports (Tb = 1e200 gave
 // delta = 1; a float sphere at 1e30 containing the robot gave delta = 1 with 0 support calls).
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <vector>
 
 #include "test_delta_search_util.hpp"
@@ -300,6 +302,29 @@ TEST(DomainLimits, ThickLinkNearHumanGivesVerifiedDelta) {
 template <class T>
 class DomainEdges : public ::testing::Test {};
 TYPED_TEST_SUITE(DomainEdges, Scalars);
+
+// A default WireModel is the all-zero model whatever the memory held before: Eigen's fixed-size
+// default constructor does not initialise, so `Vec3 origin[N + 2]{}` alone left O0, v0 and every
+// frame beyond n_frames indeterminate (the edge test below read v0 = garbage under clang and
+// rejected |v1| = kMaxLinkSpeed). Constructed over NaN bytes (0xff) to make the check deterministic.
+TYPED_TEST(DomainEdges, DefaultWireModelIsZero) {
+  using S = TypeParam;
+  using W = WireModel<S, kMaxJoints>;
+  alignas(W) unsigned char buf[sizeof(W)];
+  std::memset(buf, 0xff, sizeof(buf));
+  const W* w = ::new (static_cast<void*>(buf)) W;
+  EXPECT_EQ(w->n_frames, 0u);
+  EXPECT_EQ(w->n_joints, 0u);
+  for (std::size_t k = 0; k < kMaxJoints + 2; ++k) {
+    EXPECT_EQ(w->origin[k], Vec3<S>::Zero()) << k;
+    EXPECT_EQ(w->velocity[k], Vec3<S>::Zero()) << k;
+  }
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
+    EXPECT_EQ(w->joint_axis[j], Vec3<S>::Zero()) << j;
+    EXPECT_EQ(w->joint_point[j], Vec3<S>::Zero()) << j;
+  }
+  w->~W();
+}
 
 TYPED_TEST(DomainEdges, AtLimitAcceptedJustBeyondRejected) {
   using S = TypeParam;
