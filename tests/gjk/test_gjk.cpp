@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -28,6 +29,17 @@ constexpr float kTf = dz::gjk_touch_tolerance<float>();
 // Documented accuracy of a converged distance d: T + rel d.
 double dtol(double d) { return kT + dz::gjk_rel_tolerance<double>() * d; }
 
+// Three draws in a fixed order. V(d(rng), d(rng), d(rng)) leaves the order of the three calls
+// unspecified (gcc evaluates them right to left, clang left to right), so the two compilers
+// would test different random scenes (docs/numerics.md). This is clang's former order.
+template <class Dist>
+V draw3(Dist& d, std::mt19937& rng) {
+  const double x = d(rng);
+  const double y = d(rng);
+  const double z = d(rng);
+  return V(x, y, z);
+}
+
 ConvexPolytope<double> box(const V& c, const V& h) {
   ConvexPolytope<double> p;
   for (int i = 0; i < 8; ++i) {
@@ -46,7 +58,7 @@ void expect_witnesses(const A& a, const B& b, const dz::GjkResult<double>& r) {
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int i = 0; i < 200; ++i) {
-    const V d(n(rng), n(rng), n(rng));
+    const V d = draw3(n, rng);
     EXPECT_LE(d.dot(r.witness_a), d.dot(a.support(d)) + 1e-12);
     EXPECT_LE(d.dot(r.witness_b), d.dot(b.support(d)) + 1e-12);
   }
@@ -66,8 +78,8 @@ TEST(Gjk, CapsuleCapsuleMatchesSegmentDistance) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 2000; ++i) {
-    const Capsule<double> a{V(u(rng), u(rng), u(rng)), V(u(rng), u(rng), u(rng)), 0.1 + 0.1 * u(rng)};
-    const Capsule<double> b{V(u(rng), u(rng), u(rng)) + V(1.5, 0, 0), V(u(rng), u(rng), u(rng)) + V(1.5, 0, 0),
+    const Capsule<double> a{draw3(u, rng), draw3(u, rng), 0.1 + 0.1 * u(rng)};
+    const Capsule<double> b{draw3(u, rng) + V(1.5, 0, 0), draw3(u, rng) + V(1.5, 0, 0),
                             0.1 + 0.1 * u(rng)};
     const double sd = ref::signed_dist(ref::ssv(a), ref::ssv(b));
     const auto r = dz::gjk_distance<double>(a, b);
@@ -109,7 +121,7 @@ TEST(Gjk, DangerZoneVsPointAndCapsule) {
   std::uniform_real_distribution<double> u(-1.0, 2.0);
   int sep = 0, col = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Capsule<double> c{V(u(rng), u(rng), u(rng)), V(u(rng), u(rng), u(rng)), 0.05};
+    const Capsule<double> c{draw3(u, rng), draw3(u, rng), 0.05};
     const double sd = ref::signed_dist(z, ref::ssv(c));
     const auto r = dz::gjk_distance<double>(z, c);
     if (sd > 1e-7) {
@@ -243,10 +255,10 @@ TEST(Gjk, FastPolytopeScanEqualsShapeSupport) {
   for (int k = 0; k < 300; ++k) {
     ConvexPolytope<double> p;
     const int nv = 1 + k % 128;
-    for (int i = 0; i < nv; ++i) ASSERT_EQ(p.push(V(n(rng), n(rng), n(rng))), dz::Status::Ok);
+    for (int i = 0; i < nv; ++i) ASSERT_EQ(p.push(draw3(n, rng)), dz::Status::Ok);
     if (k % 3 == 0) p.v[nv / 2] = p.v[nv - 1];  // a tie: lowest index wins in both
     for (int j = 0; j < 20; ++j) {
-      const V d(n(rng), n(rng), n(rng));
+      const V d = draw3(n, rng);
       EXPECT_EQ(dz::gjk_detail::support(p, d), p.support(d));
     }
     const V d = p.v[nv - 1];  // direction of an existing vertex
@@ -254,25 +266,54 @@ TEST(Gjk, FastPolytopeScanEqualsShapeSupport) {
   }
 }
 
+// Float against the exact (double) reference, per the float contract (gjk.hpp, docs/gjk.md):
+//  * safety: overlap > T_f  =>  collides(); Separated  =>  overlap <= T_f, lower_bound below the
+//    exact distance, and beyond the touch band the float distance within T_f + rel d of it;
+//  * liveness: a separated pair may read a collision only as Degenerate (never Intersecting or
+//    CapReached) and only inside the float band d <= sqrt(kRoundings eps_f) L: float cannot
+//    certify a gap d once the direction of v, known to ~kRoundings eps_f L / d, costs more than d
+//    on a feature of length ~L (docs/gjk.md "Float liveness band"; kRoundings = 8 is the rounding
+//    budget of T). L = 2.6 m bounds every coordinate and feature here.
+// The float conversion of the inputs moves the exact distance by less than kConv (2 shapes x
+// |rounding| <= sqrt(3) ulp(2.6 m) / 2 = 2.1e-7 each).
 TEST(Gjk, FloatMatchesDouble) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int checked = 0;
+  constexpr double kConv = 1e-6, kL = 2.6, kRoundings = 8.0;
+  const double band = std::sqrt(kRoundings * double(std::numeric_limits<float>::epsilon())) * kL;
+  int checked = 0, colliding = 0, false_alarms = 0;
+  double worst_alarm = 0.0;
   for (int i = 0; i < 3000; ++i) {
-    const Capsule<double> a{V(u(rng), u(rng), u(rng)), V(u(rng), u(rng), u(rng)), 0.2};
-    const Sphere<double> b{V(u(rng), u(rng), u(rng)) * 1.5, 0.3};
+    const V a0 = draw3(u, rng), a1 = draw3(u, rng);
+    const V bc = draw3(u, rng) * 1.5;
+    const Capsule<double> a{a0, a1, 0.2};
+    const Sphere<double> b{bc, 0.3};
     const Capsule<float> af{a.a.cast<float>(), a.b.cast<float>(), 0.2f};
     const Sphere<float> bf{b.c.cast<float>(), 0.3f};
     const double sd = ref::signed_dist(ref::ssv(a), ref::ssv(b));
     const auto rf = dz::gjk_distance<float>(af, bf);
-    if (std::fabs(sd) < 1e-5) continue;  // float conversion of the inputs moves them ~1e-7
-    ASSERT_EQ(rf.collides(), sd < 0.0) << i;
-    if (!rf.collides()) {
-      EXPECT_NEAR(double(rf.distance), sd, 1e-5 + 1e-5 * sd + 1e-6) << i;
-      ++checked;
+    if (sd < -(double(kTf) + kConv)) {  // overlap beyond the touch tolerance
+      ASSERT_TRUE(rf.collides()) << i << " sd " << sd;
+      ++colliding;
+    } else if (!rf.collides()) {
+      EXPECT_LE(double(rf.lower_bound), std::fmax(sd, 0.0) + kConv) << i;  // lb >= 0 (clamped)
+      if (sd > double(kTf) + kConv) {
+        EXPECT_NEAR(double(rf.distance), sd, double(kTf) + 1e-5 * sd + kConv) << i;
+        ++checked;
+      }
+    } else if (sd > double(kTf) + kConv) {  // separated but read as a collision (false alarm)
+      EXPECT_EQ(rf.status, GjkStatus::Degenerate) << i << " sd " << sd;
+      EXPECT_LE(sd, band) << i << " status " << int(rf.status) << " it " << rf.iterations;
+      ++false_alarms;
+      worst_alarm = std::fmax(worst_alarm, sd);
     }
   }
+  std::printf("float vs double: %d separated checked, %d colliding, %d false alarms (Degenerate, "
+              "largest gap %.3g m, band %.3g m)\n", checked, colliding, false_alarms, worst_alarm,
+              band);
   EXPECT_GT(checked, 300);
+  EXPECT_GT(colliding, 100);  // the safety branch is exercised (186 measured)
+  EXPECT_LE(false_alarms, 3000 / 200);  // rare: the band is thin compared with the scene
 }
 
 }  // namespace
