@@ -26,10 +26,20 @@ using V = dz::Vec3<double>;
 constexpr int kPairs = 20000;
 constexpr int kGuesses = 9;
 constexpr double kBand = 1e-6;  // |distance| below this: both answers are admissible (touching)
+// Double liveness band sqrt(kRoundings eps) L (L = 3 m bounds the zoo's coordinates, kRoundings = 8
+// the rounding budget of T): below it the direction of v is known only to ~8 eps L / d, so the
+// last support plane can lose ~d and a warm and a cold run (different simplex paths) may end on
+// a rounding stall at different lower bounds (gjk.hpp: "unless a rounding stall ended the
+// iteration"). The band is inside kBand, where even opposite collides() answers are admissible,
+// so a Separated answer with any certified lower bound >= 0 is admissible there too.
+const double kLiveBand = std::sqrt(8.0 * std::numeric_limits<double>::epsilon()) * 3.0;
+// Rounding of the test's own plane gap (normalised axis, support, two dot products, |x| <= 3 m).
+constexpr double kPlaneRound = 1e-12;
 
 struct Stats {
   int pairs = 0, colliding = 0, disagree = 0, disagree_outside_band = 0, bad_certificate = 0;
-  int unsafe = 0, over_cap = 0, exact = 0, warm_one_iter = 0;
+  int unsafe = 0, over_cap = 0, exact = 0, warm_one_iter = 0, stall_in_band = 0;
+  double deficit_pos = 0.0, deficit_zero = 0.0;  // worst lower_bound - plane gap (lb > 0 / lb == 0)
   long cold_calls = 0, warm_calls = 0;
 };
 
@@ -45,9 +55,17 @@ void check_result(const A& a, const B& b, const dz::GjkResult<double>& r, Stats&
   if (r.support_calls > 2u * dz::kGjkMaxIterations || r.iterations > dz::kGjkMaxIterations)
     ++st.over_cap;
   if (r.collides()) return;
-  // Certificate: the plane with normal axis separates by >= lower_bound (up to rounding, 2 T).
+  // Certificate: the plane with normal axis separates by >= lower_bound up to rounding. Where
+  // GJK clamps a lower bound in (-T/2, 0] to 0 (stall, or convergence with v.w <= 0: then
+  // v.w/|v| >= |v| - T/2 - rel |v| > -T/2), the plane certifies only an overlap below T/2,
+  // inside the touch contract (Separated => overlap <= T). Measured: both deficits printed.
   const double gap = plane_gap(a, b, r.axis);
-  if (!(r.axis.squaredNorm() > 0.0) || !(gap >= r.lower_bound - 2.0 * dz::gjk_touch_tolerance<double>()) || !(r.lower_bound >= 0.0)) {
+  const double deficit = r.lower_bound - gap;
+  const double allowed =
+      kPlaneRound + (r.lower_bound > 0.0 ? 0.0 : 0.5 * dz::gjk_touch_tolerance<double>());
+  if (r.lower_bound > 0.0) st.deficit_pos = std::max(st.deficit_pos, deficit);
+  else st.deficit_zero = std::max(st.deficit_zero, deficit);
+  if (!(r.axis.squaredNorm() > 0.0) || !(deficit <= allowed) || !(r.lower_bound >= 0.0)) {
     ++st.bad_certificate;
     std::printf("bad certificate: st %d it %u lb %.6e gap %.6e axis %.3e\n", int(r.status), r.iterations,
                 r.lower_bound, gap, r.axis.norm());
@@ -99,10 +117,15 @@ void run_pair(const Shape<double>& sa, const Shape<double>& sb, const A& a, cons
     if (!wd.collides() && !cd.collides()) {
       const double sg = k % 2 == 0 ? 0.0 : 1e-4;
       const double tol = sg + 2.0 * dz::gjk_touch_tolerance<double>() + 2e-7 * cd.distance;
-      if (!(wd.lower_bound <= cd.distance + tol) || !(cd.lower_bound - wd.lower_bound <= tol)) {
+      // Inside the liveness band only "lower bound below the upper bound" is required.
+      const bool near = !(cd.distance > kLiveBand);
+      const bool close_lb = cd.lower_bound - wd.lower_bound <= tol;
+      if (near && !close_lb) ++st.stall_in_band;
+      if (!(wd.lower_bound <= cd.distance + tol) || !(close_lb || near)) {
         ++st.bad_certificate;
-        std::printf("distance: warm lb %.9e cold [%.9e, %.9e]\n", wd.lower_bound, cd.lower_bound,
-                    cd.distance);
+        std::printf("distance: warm lb %.9e cold [%.9e, %.9e] %s-%s guess %d it %u\n",
+                    wd.lower_bound, cd.lower_bound, cd.distance, zoo::kind_name(sa.kind),
+                    zoo::kind_name(sb.kind), k, wd.iterations);
       }
     }
     for (const auto* w : {&wi, &wd}) {
@@ -138,7 +161,11 @@ TEST(GjkWarmStart, SameAnswersAsColdOnRandomPairsAndAdversarialGuesses) {
     const Shape<double> a = g.make(ka, ca, g.uni(0.05, 0.4));
     Shape<double> b = g.make(kb, V::Zero(), g.uni(0.05, 0.4));
     const double reach = std::max(0.05, bound_r(a) + bound_r(b));
-    const V shift = ca + g.unit() * reach * (g.coin(0.01) ? 0.0 : g.uni(0.0, 1.1));
+    // One draw per statement: the operands of * are evaluated in an unspecified order (gcc and
+    // clang differ), and both compilers must test the same pairs.
+    const V dir = g.unit();
+    const double frac = g.coin(0.01) ? 0.0 : g.uni(0.0, 1.1);
+    const V shift = ca + dir * reach * frac;
     b.p.p += shift;
     b.s.c += shift;
     b.c.a += shift;
@@ -153,16 +180,19 @@ TEST(GjkWarmStart, SameAnswersAsColdOnRandomPairsAndAdversarialGuesses) {
   }
   std::printf("pairs %d (colliding %d, exact reference %d); disagreements %d (outside the %.0e band "
               "%d); bad certificates %d; unsafe %d; over cap %d; warm 1-iteration exits %d; "
-              "intersect support calls per query: cold %.2f, warm (all guesses) %.2f\n",
+              "intersect support calls per query: cold %.2f, warm (all guesses) %.2f; "
+              "plane deficit lb>0 %.3g lb=0 %.3g m; warm stalls in the %.2g m band %d\n",
               st.pairs, st.colliding, st.exact, st.disagree, kBand, st.disagree_outside_band,
               st.bad_certificate, st.unsafe, st.over_cap, st.warm_one_iter,
-              double(st.cold_calls) / st.pairs, double(st.warm_calls) / (double(st.pairs) * kGuesses));
+              double(st.cold_calls) / st.pairs, double(st.warm_calls) / (double(st.pairs) * kGuesses),
+              st.deficit_pos, st.deficit_zero, kLiveBand, st.stall_in_band);
   EXPECT_EQ(st.pairs, kPairs);
   EXPECT_GT(st.colliding, kPairs / 5);           // a real mix of colliding ...
   EXPECT_LT(st.colliding, kPairs - kPairs / 5);  // ... and separated pairs
   EXPECT_GT(st.exact, 1000);
   EXPECT_EQ(st.disagree_outside_band, 0);
   EXPECT_EQ(st.bad_certificate, 0);
+  EXPECT_LE(st.stall_in_band, kPairs / 1000);  // rare (1 measured): a broken warm start is not
   EXPECT_EQ(st.unsafe, 0);
   EXPECT_EQ(st.over_cap, 0);
   EXPECT_GT(st.warm_one_iter, st.pairs - st.colliding);  // the good guess exits at once
@@ -211,8 +241,16 @@ TEST(GjkWarmStart, DeltaSearchSameDeltaAndSeparationWithinPrecision) {
   for (int scene = 0; scene < 40; ++scene) {
     auto set = std::make_unique<dz::ObstacleSet<D>>(dz::gjk_touch_tolerance<D>());
     for (int k = 0; k < 15; ++k) {
-      const V a(1.2 + 0.6 * u(rng), 0.8 * u(rng), 0.9 + 0.8 * u(rng));
-      const V b = a + 0.3 * V(u(rng), u(rng), u(rng));
+      // One draw per statement: the order of function arguments is unspecified (gcc right to
+      // left, clang left to right), and the two compilers must test the same scenes.
+      const double ax = u(rng);
+      const double ay = u(rng);
+      const double az = u(rng);
+      const V a(1.2 + 0.6 * ax, 0.8 * ay, 0.9 + 0.8 * az);
+      const double bx = u(rng);
+      const double by = u(rng);
+      const double bz = u(rng);
+      const V b = a + 0.3 * V(bx, by, bz);
       ASSERT_EQ(set->add_capsule(a, b, 0.05 + 0.05 * (u(rng) + 1), 0.05, k), dz::Status::Ok);
     }
     for (int s = 0; s < 10; ++s) {
