@@ -1,7 +1,8 @@
 // OPTIMALITY of the delta-search against the closed form (issue 3 section 5), point obstacles,
 // thin links, both braking modes:
-//   * Exact method: never above the closed-form optimum, and within the tolerance + the documented
-//     residual of its 32-piece cover below it.
+//   * Exact method: never above the closed-form optimum, and not below the closed form of the
+//     points grown by the documented residual of its 32-piece cover (zone_policies.hpp), minus
+//     the tolerance.
 //   * Analytic method: never above the closed-form optimum (its round cone contains the exact DZ)
 //     and equal, within the tolerance, to the optimum of the round cone itself (computed here by
 //     brute force from the hull's balls B(r_t + k/2 v_t, k/2 ((1-t)|v_a| + t|v_b|))).
@@ -49,6 +50,65 @@ double hull_K(const LinkState<double>& l, const Vec3<double>& p) {
   return std::fmin(best, hull_k_at(l, p, 0.5 * (lo + hi)));
 }
 
+// bf::near_point draws inside unsequenced operands (l.r(P(rng)) + rand_vec(...), and rand_vec's
+// Vec3(U(rng), U(rng), U(rng))): gcc evaluates them right to left, clang left to right, so the
+// same seed gave different scenes per compiler (docs/numerics.md). Same distribution, fixed
+// order (clang's former one), so every compiler tests the same 600 scenes.
+Vec3<double> near_point(std::mt19937& rng, const LinkState<double>& l, double scale) {
+  std::uniform_real_distribution<double> P(-0.2, 1.2), U(-1.0, 1.0);
+  const double t = P(rng);
+  const double x = U(rng);
+  const double y = U(rng);
+  const double z = U(rng);
+  return l.r(t) + scale * Vec3<double>(x, y, z);
+}
+
+// Residual of the Exact method's cover (zone_policies.hpp): piece i of a link is the hull of
+// B(o_s, k|v_s|) at s_i, s_i+1 (o_s linear in s), i.e. the balls with the same centres and the
+// chord of k|v_s| as radius, so it lies at most k e outside the exact zone, e = the largest
+// chord error of the convex f(s) = |v_s| over the pieces. zone_policies.hpp bounds e by
+// |v_b - v_a| / (2 kExactPieces) (Lipschitz); e itself is found by ternary search (chord - f is
+// concave on each piece). k = zone_scale(delta) for thin links (beta* = 1), increasing in delta.
+double chord_error(const LinkState<double>& l) {
+  const double h = 1.0 / double(kExactPieces);
+  double e = 0.0;
+  for (std::size_t i = 0; i < kExactPieces; ++i) {
+    const double s0 = double(i) * h, f0 = l.v(s0).norm(), f1 = l.v(s0 + h).norm();
+    auto err = [&](double t) { return (1 - t) * f0 + t * f1 - l.v(s0 + t * h).norm(); };
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 60; ++it) {
+      const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+      if (err(m1) < err(m2)) lo = m1; else hi = m2;
+    }
+    e = std::fmax(e, err(0.5 * (lo + hi)));
+  }
+  EXPECT_LE(e, (l.v_b - l.v_a).norm() * h / 2 + 1e-12);  // the documented Lipschitz bound
+  return e + 1e-12;  // + rounding of the ternary search's evaluations
+}
+
+// With rho_l = k(delta_max) e_l, for delta <= delta_max the cover of link l lies inside its exact
+// DZ grown by rho_l, so it misses the T-inflated points while the exact DZ misses the spheres
+// B(p, rho_l + T): the closed form of link l against those (its lower end, conservative) bounds
+// the exact search of link l from below (up to the tolerance), and the robot's delta is the
+// minimum over the links.
+double grown_closed_form(const LinkState<double>* links, std::size_t nl, const Vec3<double>* pts,
+                         int n, const BrakingLaw<double>& law, double delta_max, double& rho_max) {
+  const double k = law.zone_scale(delta_max);
+  double delta = 1.0;
+  for (std::size_t i = 0; i < nl; ++i) {
+    const double rho = k * chord_error(links[i]);
+    rho_max = std::fmax(rho_max, rho);
+    Sphere<double> grown[40];
+    for (int j = 0; j < n; ++j) grown[j] = {pts[j], rho + gjk_touch_tolerance<double>()};
+    const ClosedFormObstacles<double> og{nullptr, 0, grown, std::size_t(n)};
+    const ClosedFormResult<double> cg =
+        closed_form_delta(links + i, 1, static_cast<const double*>(nullptr), og, law);
+    EXPECT_EQ(cg.status, Status::Ok);
+    delta = std::fmin(delta, cg.status == Status::Ok ? cg.delta : 0.0);
+  }
+  return delta;
+}
+
 struct Scene {
   Chain c;
   JV q, qd;
@@ -75,7 +135,10 @@ void make_scene(std::mt19937& rng, Scene& s) {
   ASSERT_EQ(wire_model(s.c, s.q, s.qd, w), Status::Ok);
   ASSERT_EQ(link_states(w, s.links, s.nl), Status::Ok);
   s.n = 1 + int(rng() % 30);
-  for (int j = 0; j < s.n; ++j) s.pts[j] = bf::near_point(rng, s.links[rng() % s.nl], 0.8);
+  for (int j = 0; j < s.n; ++j) {
+    const std::size_t li = rng() % s.nl;
+    s.pts[j] = near_point(rng, s.links[li], 0.8);
+  }
   s.cfg.tolerance = 1e-4;
   s.cfg.compute_separation = false;
   if (U(rng) < 0.5) {
@@ -94,6 +157,8 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
   std::mt19937 rng(777);
   int constrained = 0;
   double worst_exact_gap = 0, worst_exact_above = -1, worst_an_above = -1, worst_an_hull = 0;
+  double worst_residual_delta = 0, worst_vs_grown = -1, worst_rho = 0, worst_allowance = 0;
+  int worst_trial = -1;
 #ifdef NDEBUG
   const int kTrials = 600;
 #else
@@ -114,6 +179,8 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
     ASSERT_EQ(cr.status, Status::Ok);
     EXPECT_EQ(cr.delta, cf.delta);
     EXPECT_EQ(cr.limiting_link, cf.limiting_link);
+    double rho = 0.0;  // largest per-link cover residual at cf.delta (m)
+    const double grown = grown_closed_form(s.links, s.nl, s.pts, s.n, s.law, cf.delta, rho);
     SearchConfig<double> ce = s.cfg;
     ce.method = ZoneMethod::Exact;
     const DeltaResult<double> re = delta_search(s.c, s.q, s.qd, set, ce);
@@ -133,7 +200,14 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
     }
     if (cf.delta < 1.0 && cf.delta > 0.0) ++constrained;
     worst_exact_above = std::fmax(worst_exact_above, re.delta - cf.delta);
+    if (cf.delta - re.delta > worst_exact_gap) {  // the largest shortfall and its allowance
+      worst_trial = t;
+      worst_allowance = cf.delta - grown + ce.tolerance;
+    }
     worst_exact_gap = std::fmax(worst_exact_gap, cf.delta - re.delta);
+    worst_residual_delta = std::fmax(worst_residual_delta, cf.delta - grown);
+    worst_vs_grown = std::fmax(worst_vs_grown, grown - re.delta);
+    worst_rho = std::fmax(worst_rho, rho);
     worst_an_above = std::fmax(worst_an_above, ra.delta - cf.delta);
     worst_an_hull = std::fmax(worst_an_hull, std::fabs(ra.delta - hull));
     EXPECT_LE(re.delta, cf.delta + 1e-9) << "trial " << t;  // conservative
@@ -141,12 +215,16 @@ TEST(ClosedFormVsSearch, ExactAndAnalyticAgainstClosedForm) {
     EXPECT_LE(ra.delta, re.delta + 1e-9) << "trial " << t;  // the hull contains the 32-piece cover
     EXPECT_LE(ra.delta, hull + 1e-9) << "trial " << t;
     EXPECT_GE(ra.delta, hull - ca.tolerance - 1e-6) << "trial " << t;  // optimal for its hull
-    EXPECT_GE(re.delta, cf.delta - ce.tolerance - 1e-4) << "trial " << t;  // + 32-piece residual
+    EXPECT_GE(re.delta, grown - ce.tolerance - 1e-12)  // the 32-piece residual, not more
+        << "trial " << t << " cf " << cf.delta << " grown " << grown << " rho " << rho;
   }
   std::printf("optimality (%d trials, %d constrained): exact-cf above %.3g, below %.3g; analytic "
-              "above cf %.3g; |analytic - hull optimum| %.3g\n",
+              "above cf %.3g; |analytic - hull optimum| %.3g; cover residual <= %.3g m = %.3g in "
+              "delta; exact - grown closed form >= %.3g; largest shortfall (trial %d) against its "
+              "allowance (residual + tolerance) %.3g\n",
               kTrials, constrained, worst_exact_above, worst_exact_gap, worst_an_above,
-              worst_an_hull);
+              worst_an_hull, worst_rho, worst_residual_delta, -worst_vs_grown, worst_trial,
+              worst_allowance);
   EXPECT_GT(constrained, kTrials / 8);
 }
 
