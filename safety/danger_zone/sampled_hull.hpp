@@ -47,6 +47,10 @@ struct SampledHull {
 
   Vec3<S> support(const Vec3<S>& d) const { return vertex[argmax_dot(vertex, kVertices, d)]; }
   Vec3<S> center() const { return center_; }
+  // Vertex-list interface of GJK's packed support (safety/gjk/support.hpp); 0 when not built.
+  static constexpr std::size_t kHullCapacity = kVertices;
+  const Vec3<S>* hull_vertices() const { return vertex; }
+  std::size_t hull_vertex_count() const { return built_ ? kVertices : 0; }
   BoundingSphere<S> bounding_sphere() const { return bsphere_; }
   static const std::uint16_t (&triangles())[kTriangles][3] {
     return UvTable<2 * Rings, Sectors>::kTable.t;

@@ -25,17 +25,44 @@ inline Vec3<S> unit_or_zero(const Vec3<S>& d) {
   return n > S(0) ? Vec3<S>(d / n) : Vec3<S>(Vec3<S>::Zero());
 }
 
+// d.v evaluated in one fixed order, (d_x v_x + d_y v_y) + d_z v_z, independent of Eigen's
+// reduction order (which differs between float and double and between SIMD settings): every
+// vertex scan and GJK's packed scan (safety/gjk/packed_polytope.hpp) round identically.
+template <class S>
+inline S dot3(const Vec3<S>& d, const Vec3<S>& v) {
+  return (d.x() * v.x() + d.y() * v.y()) + d.z() * v.z();
+}
+
 // Index of the vertex maximising d.v (lowest index on ties): the support mapping of the convex
 // hull of v[0..n). Precondition n >= 1; the caller's capacity bounds n.
 template <class S>
 inline std::size_t argmax_dot(const Vec3<S>* v, std::size_t n, const Vec3<S>& d) {
   std::size_t best = 0;
-  S best_dot = d.dot(v[0]);
+  S best_dot = dot3(d, v[0]);
   for (std::size_t i = 1; i < n; ++i) {  // bound: n <= the caller's vertex capacity
-    const S t = d.dot(v[i]);
+    const S t = dot3(d, v[i]);
     if (t > best_dot) { best_dot = t; best = i; }
   }
   return best;
+}
+
+// Centroid of v[0..n) (an interior point of their hull), summed over 4 independent
+// accumulators for n >= 8 (a single chain is latency-bound). Precondition n >= 1; the caller's
+// capacity bounds n.
+template <class S>
+inline Vec3<S> centroid(const Vec3<S>* v, std::size_t n) {
+  if (n < 8) {
+    Vec3<S> c = Vec3<S>::Zero();
+    for (std::size_t i = 0; i < n; ++i) c += v[i];  // bound: 7
+    return n > 0 ? Vec3<S>(c / static_cast<S>(n)) : c;
+  }
+  Vec3<S> acc[4] = {v[0], v[1], v[2], v[3]};
+  std::size_t i = 4;
+  for (; i + 4 <= n; i += 4)              // bound: n <= the caller's vertex capacity
+    for (std::size_t l = 0; l < 4; ++l)  // bound: 4 lanes
+      acc[l] += v[i + l];
+  for (; i < n; ++i) acc[0] += v[i];  // bound: 3 remaining vertices
+  return Vec3<S>(((acc[0] + acc[1]) + (acc[2] + acc[3])) / static_cast<S>(n));
 }
 
 template <class S>
@@ -117,11 +144,11 @@ struct ConvexPolytope {
     return Status::Ok;
   }
   Vec3<S> support(const Vec3<S>& d) const { return v[argmax_dot(v, n, d)]; }  // n <= Capacity
-  Vec3<S> center() const {
-    Vec3<S> c = Vec3<S>::Zero();
-    for (std::size_t i = 0; i < n; ++i) c += v[i];
-    return n > 0 ? Vec3<S>(c / static_cast<S>(n)) : c;
-  }
+  Vec3<S> center() const { return centroid(v, n < Capacity ? n : Capacity); }
+  // Vertex-list interface of GJK's packed support (safety/gjk/support.hpp).
+  static constexpr std::size_t kHullCapacity = Capacity;
+  const Vec3<S>* hull_vertices() const { return v; }
+  std::size_t hull_vertex_count() const { return n <= Capacity ? n : 0; }
   BoundingSphere<S> bounding_sphere() const {
     const Vec3<S> c = center();
     S r = S(0);

@@ -138,8 +138,9 @@ inline bool usable_guess(const Vec3<S>* g) {
 // stop_gap (distance mode): the loop may also stop once |v| - v.w/|v| <= stop_gap (coarser
 // than the default), i.e. lower_bound within stop_gap of the upper bound |v| >= d*.
 template <class S, std::uint32_t Cap, bool Intersect, class A, class B>
-GjkResult<S> run(const A& shape_a, const B& shape_b, const Vec3<S>* guess = nullptr,
-                 S stop_gap = S(0)) {
+GjkResult<S> run(const A& a, const B& b, const Vec3<S>* guess = nullptr, S stop_gap = S(0)) {
+  const Prepared<S, A> shape_a(a);  // support.hpp: forwarding, or a packed polytope copy
+  const Prepared<S, B> shape_b(b);
   GjkResult<S> res;  // status Degenerate until proven otherwise
   const S tol = gjk_touch_tolerance<S>();
   const S zero_tol = S(0.5) * tol;
@@ -149,8 +150,8 @@ GjkResult<S> run(const A& shape_a, const B& shape_b, const Vec3<S>* guess = null
   std::uint32_t it0 = 0;
   if (Cap > 0 && usable_guess(guess)) {
     const Vec3<S> n = *guess;
-    const Vec3<S> pa = support(shape_a, n);
-    const Vec3<S> pb = support(shape_b, Vec3<S>(-n));
+    const Vec3<S> pa = shape_a.support(n);
+    const Vec3<S> pb = shape_b.support(Vec3<S>(-n));
     res.iterations = 1;
     res.support_calls = 2;
     const Vec3<S> w = pa - pb;  // support of A - B in direction n = -v
@@ -171,7 +172,7 @@ GjkResult<S> run(const A& shape_a, const B& shape_b, const Vec3<S>* guess = null
     v = w;
     it0 = 1;
   } else {
-    v = center<S>(shape_a) - center<S>(shape_b);  // a point of A - B (support.hpp)
+    v = shape_a.center() - shape_b.center();  // a point of A - B
     if (!is_finite(v)) return res;                // NaN/Inf input: Degenerate (collision)
   }
   S vv = v.squaredNorm();
@@ -182,8 +183,8 @@ GjkResult<S> run(const A& shape_a, const B& shape_b, const Vec3<S>* guess = null
   for (std::uint32_t it = it0; it < Cap; ++it) {  // bound: Cap (= kGjkMaxIterations)
     res.iterations = it + 1;
     const Vec3<S> d = -v;
-    const Vec3<S> pa = support(shape_a, d);  // support.hpp: shape.support(d) or fast scan
-    const Vec3<S> pb = support(shape_b, v);
+    const Vec3<S> pa = shape_a.support(d);
+    const Vec3<S> pb = shape_b.support(v);
     res.support_calls += 2;
     const Vec3<S> w = pa - pb;  // support of A - B in direction -v
     if (!is_finite(w)) {

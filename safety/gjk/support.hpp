@@ -1,13 +1,18 @@
-// Support-mapping customisation point of GJK. The default forwards to shape.support(d). For
-// ConvexPolytope the scan is split into a branch-free maximum over 4 lanes and a search for the
-// first vertex attaining it; it returns exactly the vertex ConvexPolytope::support returns
-// (largest d.v, lowest index on ties; tests/gjk/test_gjk.cpp checks equality). Stack use:
-// C scalars (1 KiB for double, C = kMaxPolytopeVertices); WCET: 2 passes over n vertices.
+// Support-mapping customisation point of GJK. GJK wraps each operand in Prepared<S, Shape> once
+// per run: by default it forwards to shape.support(d) / shape.center(); a vertex-list shape
+// (ConvexPolytope, SampledHull) is copied once into a PackedVertices (structure-of-arrays, vector
+// scan; packed_polytope.hpp), which returns exactly the vertex the shape's support returns. An
+// empty, unbuilt or over-full one (hull_vertex_count() = 0 or > capacity) yields NaN points,
+// i.e. GJK answers Degenerate = collision.
 #pragma once
 #include <cstddef>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "safety/core/vec.hpp"
 #include "safety/geometry/shapes.hpp"
+#include "safety/gjk/packed_polytope.hpp"
 
 namespace dz {
 namespace gjk_detail {
@@ -17,60 +22,52 @@ inline Vec3<S> support(const Shape& shape, const Vec3<S>& d) {
   return shape.support(d);
 }
 
-template <class S, std::size_t C>
-inline Vec3<S> support(const ConvexPolytope<S, C>& p, const Vec3<S>& d) {
-  const std::size_t n = p.n;
-  if (n < 8 || n > C) return p.support(d);
-  // Pass 1: all d.v_i into a stack array and their maximum over 4 independent branch-free
-  // lanes (max instructions, no data-dependent branches).
-  S t[C];
-  S m[4] = {d.dot(p.v[0]), d.dot(p.v[1]), d.dot(p.v[2]), d.dot(p.v[3])};
-  t[0] = m[0];
-  t[1] = m[1];
-  t[2] = m[2];
-  t[3] = m[3];
-  std::size_t i = 4;
-  for (; i + 4 <= n; i += 4) {  // bound: n <= C (kMaxPolytopeVertices)
-    for (std::size_t l = 0; l < 4; ++l) {  // bound: 4 lanes
-      const S x = d.dot(p.v[i + l]);
-      t[i + l] = x;
-      m[l] = x > m[l] ? x : m[l];
-    }
-  }
-  for (; i < n; ++i) {  // bound: 3 remaining vertices
-    const S x = d.dot(p.v[i]);
-    t[i] = x;
-    m[0] = x > m[0] ? x : m[0];
-  }
-  const S m01 = m[1] > m[0] ? m[1] : m[0];
-  const S m23 = m[3] > m[2] ? m[3] : m[2];
-  const S mx = m23 > m01 ? m23 : m01;
-  // Pass 2: the first vertex attaining the maximum (= ConvexPolytope::support's choice).
-  for (std::size_t k = 0; k < n; ++k)  // bound: n <= C
-    if (t[k] == mx) return p.v[k];
-  return p.support(d);  // NaN in d.v: the shape's own answer (center() check catches it)
-}
-
 // Interior point of the shape (GJK's start point; its NaN check covers every vertex).
 template <class S, class Shape>
 inline Vec3<S> center(const Shape& shape) {
   return shape.center();
 }
 
-// Centroid of a polytope summed over 4 independent accumulators (ConvexPolytope::center's
-// single chain is latency-bound); same point up to rounding.
-template <class S, std::size_t C>
-inline Vec3<S> center(const ConvexPolytope<S, C>& p) {
-  const std::size_t n = p.n;
-  if (n < 8 || n > C) return p.center();
-  Vec3<S> acc[4] = {p.v[0], p.v[1], p.v[2], p.v[3]};
-  std::size_t i = 4;
-  for (; i + 4 <= n; i += 4)              // bound: n <= C (kMaxPolytopeVertices)
-    for (std::size_t l = 0; l < 4; ++l)  // bound: 4 lanes
-      acc[l] += p.v[i + l];
-  for (; i < n; ++i) acc[0] += p.v[i];  // bound: 3 remaining vertices
-  return Vec3<S>(((acc[0] + acc[1]) + (acc[2] + acc[3])) / static_cast<S>(n));
-}
+// Vertex-list shapes expose  hull_vertices()  (pointer) and  hull_vertex_count()  (0 when
+// empty/unbuilt/invalid) and a compile-time kHullCapacity; their support(d) must be
+// argmax_dot over that list (ConvexPolytope, SampledHull).
+template <class S, class Shape, class = void>
+struct is_vertex_list : std::false_type {};
+template <class S, class Shape>
+struct is_vertex_list<S, Shape,
+                      std::void_t<decltype(std::declval<const Shape&>().hull_vertices()),
+                                  decltype(std::declval<const Shape&>().hull_vertex_count()),
+                                  decltype(Shape::kHullCapacity)>>
+    : std::is_same<decltype(std::declval<const Shape&>().hull_vertices()), const Vec3<S>*> {};
+
+template <class S, class Shape, bool = is_vertex_list<S, Shape>::value>
+class Prepared {
+ public:
+  explicit Prepared(const Shape& shape) : s_(shape) {}
+  Vec3<S> support(const Vec3<S>& d) const { return s_.support(d); }
+  Vec3<S> center() const { return s_.center(); }
+
+ private:
+  const Shape& s_;
+};
+
+template <class S, class Shape>
+class Prepared<S, Shape, true> {
+ public:
+  explicit Prepared(const Shape& shape)
+      : ok_(shape.hull_vertex_count() >= 1 && shape.hull_vertex_count() <= Shape::kHullCapacity),
+        p_(shape.hull_vertices(), ok_ ? shape.hull_vertex_count() : 0, shape.center()) {}
+  Vec3<S> support(const Vec3<S>& d) const { return ok_ ? p_.support(d) : nan_point(); }
+  Vec3<S> center() const { return ok_ ? p_.center() : nan_point(); }
+
+ private:
+  static Vec3<S> nan_point() {
+    const S q = std::numeric_limits<S>::quiet_NaN();
+    return Vec3<S>(q, q, q);
+  }
+  bool ok_;
+  PackedVertices<S, Shape::kHullCapacity> p_;  // packs nothing unless ok_
+};
 
 }  // namespace gjk_detail
 }  // namespace dz
