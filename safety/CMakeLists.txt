@@ -7,6 +7,12 @@ target_link_libraries(dz_safety_headers INTERFACE Eigen3::Eigen)
 # EIGEN_NO_MALLOC: any dynamic Eigen allocation asserts. EIGEN_DONT_VECTORIZE is
 # not set: fixed-size vectorisation never allocates.
 target_compile_definitions(dz_safety_headers INTERFACE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+# Reproducible IEEE arithmetic on every compiler (docs/numerics.md): no contraction of a*b+c
+# into one FMA. Defaults differ (gcc: fast, across statements; clang 14: on, within a statement)
+# and on an FMA target (-march=haswell, Cortex-M7/A) they give different roundings, e.g. in the
+# 2x2 determinants of the signed-volume sub-algorithm. INTERFACE: every TU that instantiates the
+# safety templates (tests, sim, benchmarks) compiles them the same way. No-op on x86-64 baseline.
+target_compile_options(dz_safety_headers INTERFACE -ffp-contract=off)
 
 file(GLOB_RECURSE DZ_SAFETY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dz_safety STATIC ${DZ_SAFETY_SOURCES})
