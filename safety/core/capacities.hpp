@@ -20,6 +20,12 @@ inline constexpr std::size_t kMaxLinks = kMaxDhRows;
 inline constexpr std::size_t kMaxShapes = 512;
 // Vertices of one convex polytope obstacle. WCET: one support call is O(this).
 inline constexpr std::size_t kMaxPolytopeVertices = 128;
+// Shared vertex pool of all polytope obstacles of one query (search/obstacle_set.hpp).
+// WCET: a whole pass over the set (validate, broad-phase setup) is O(kMaxShapes + this).
+inline constexpr std::size_t kMaxObstacleVertices = 2048;
+// Round-cone pieces of the Exact zone method (search/zone_policies.hpp, residual bound there).
+// WCET: every exact zone query is this many GJK calls.
+inline constexpr std::size_t kExactPieces = 32;
 
 // GJK iteration cap. Hitting it answers "collision" (GjkStatus::CapReached).
 inline constexpr std::uint32_t kGjkMaxIterations = 64;

@@ -18,10 +18,9 @@
 
 namespace dz {
 
-// Shared vertex pool of all polytope obstacles of one query.
+// Shared vertex pool of all polytope obstacles of one query: kMaxObstacleVertices (capacities.hpp).
 // WCET: one polytope support call is O(its vertex count) <= kMaxPolytopeVertices; a whole pass
 // over the set (validate, broad phase setup) is O(kMaxShapes + kMaxObstacleVertices).
-inline constexpr std::size_t kMaxObstacleVertices = 2048;
 
 // Input domain (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate.
 template <class S>

@@ -23,8 +23,8 @@ namespace dz {
 // s_k = k / K. R_s = k|v_s| is convex in s, so each piece contains the sub-zone s in [s_k,s_k+1]
 // and the union contains the exact DZ (eq. 11). |v_s| is |v_b - v_a|-Lipschitz, so a piece lies
 // at most k |v_b - v_a| / (2K) outside the exact DZ (chord error of a convex Lipschitz function),
-// i.e. residual <= T_b* delta |v_b - v_a| / (4K). WCET: every exact zone query is K GJK calls.
-inline constexpr std::size_t kExactPieces = 32;
+// i.e. residual <= T_b* delta |v_b - v_a| / (4K), K = kExactPieces (capacities.hpp).
+// WCET: every exact zone query is K GJK calls.
 
 // GJK warm start (gjk.hpp): per obstacle of one link, the last certifying axis, stored in float
 // (only a starting direction: its rounding cannot change any answer; zero = none, cold start),
