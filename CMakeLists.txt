@@ -9,16 +9,24 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DZ_BUILD_TESTS "Build the unit and property tests" ON)
 option(DZ_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(DZ_BUILD_SIM "Build the host tools (dz)" ON)
+# Cross builds (toolchain/target-check.sh): only the certified core dz_safety; no tests, host
+# tools, benchmarks or host-only dependencies (libccd, gtest, benchmark, nlohmann-json).
+option(DZ_TARGET_ONLY "Configure only the dz_safety library (cross builds)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+if(NOT DZ_TARGET_ONLY)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+endif()
 
 # Flags every project target gets. safety/ additionally forbids exceptions and RTTI.
 set(DZ_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wdouble-promotion -Wsign-conversion)
 set(DZ_SAFETY_FLAGS ${DZ_WARNINGS} -fno-exceptions -fno-rtti)
 
 add_subdirectory(safety)
+if(DZ_TARGET_ONLY)
+  return()
+endif()
 if(DZ_BUILD_SIM)
   add_subdirectory(sim)
 endif()
