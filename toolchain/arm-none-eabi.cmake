@@ -1,0 +1,34 @@
+# Cross toolchain for the TARGET: the Cortex-M7 safety co-processor (single + double precision
+# FPU, FPv5-D16, hard-float ABI, Thumb-2). Bare metal (newlib), so nothing is linked here:
+# only the certified core, the static library dz_safety, is built (top-level option
+# DZ_TARGET_ONLY=ON; see toolchain/target-check.sh and docs/target-build.md).
+# Debian packages: gcc-arm-none-eabi, libstdc++-arm-none-eabi-newlib.
+set(CMAKE_SYSTEM_NAME Generic)
+set(CMAKE_SYSTEM_PROCESSOR arm)
+
+set(CMAKE_C_COMPILER arm-none-eabi-gcc)
+set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
+set(CMAKE_AR arm-none-eabi-ar CACHE FILEPATH "Archiver")
+set(CMAKE_RANLIB arm-none-eabi-ranlib CACHE FILEPATH "Ranlib")
+
+# No executable can be linked without a board start-up file and linker script: CMake's compiler
+# checks compile a static library instead.
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+
+set(DZ_TARGET_CPU_FLAGS "-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb")
+# -fstack-usage writes <object>.su (per-function frame sizes) next to each object; it does not
+# change the generated code. -ffunction-sections lets target-check.sh attribute every libm call
+# to the function that makes it.
+set(CMAKE_CXX_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fstack-usage")
+set(CMAKE_C_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections")
+
+# Libraries/headers come from the cross sysroot only; programs (cmake helpers) from the host.
+set(CMAKE_FIND_ROOT_PATH /usr/lib/arm-none-eabi)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+
+# Eigen is header-only and target-independent: use the host's copy (/usr/include/eigen3) through
+# its CMake package; an explicit <Pkg>_DIR bypasses the sysroot restriction above.
+set(Eigen3_DIR /usr/share/eigen3/cmake CACHE PATH "Host Eigen3 CMake package (header-only)")
