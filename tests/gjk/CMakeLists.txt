@@ -7,3 +7,4 @@ dz_add_test(test_ccd_adapter test_ccd_adapter.cpp ${PROJECT_SOURCE_DIR}/sim/lib/
 target_link_libraries(test_ccd_adapter PRIVATE PkgConfig::CCD)
 dz_add_test(test_gjk_warm test_gjk_warm.cpp)
 dz_add_test(test_packed_support test_packed_support.cpp)
+dz_add_test(test_gjk_domain_corners test_gjk_domain_corners.cpp)

@@ -40,13 +40,21 @@ template <class S>
 dz::ConvexPolytope<S> make_cloud(Cloud kind, std::size_t n, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double scale = std::pow(10.0, -3.0 + 3.5 * (0.5 + 0.5 * u(rng)));  // 1 mm .. 3 m
-  const V<double> c0(6.0 * u(rng), 6.0 * u(rng), 6.0 * u(rng));
+  // Every draw is its own statement: argument evaluation order is unspecified (docs/numerics.md),
+  // and both compilers must build the same clouds.
+  auto u3 = [&] {
+    const double a = u(rng);
+    const double b = u(rng);
+    const double c = u(rng);
+    return V<double>(a, b, c);
+  };
+  const V<double> c0 = 6.0 * u3();
   dz::ConvexPolytope<S> p;
   for (std::size_t i = 0; i < n; ++i) {
     V<double> x = V<double>::Zero();
     switch (kind) {
       case Cloud::Ellipsoid: x = gauss3<double>(rng).normalized().cwiseProduct(V<double>(1.0, 0.6, 0.3)); break;
-      case Cloud::Box: x = V<double>(u(rng), u(rng), u(rng)); break;
+      case Cloud::Box: x = u3(); break;
       case Cloud::Lattice: {  // integer lattice: many exact ties in axis directions
         const double a = std::floor(3.0 * u(rng));
         const double b = std::floor(3.0 * u(rng));
@@ -54,9 +62,9 @@ dz::ConvexPolytope<S> make_cloud(Cloud kind, std::size_t n, std::mt19937& rng) {
         x = V<double>(a, b, c) / 3.0;
         break;
       }
-      case Cloud::Coplanar: x = V<double>(u(rng), u(rng), 0.0); break;
+      case Cloud::Coplanar: x = u3().cwiseProduct(V<double>(1.0, 1.0, 0.0)); break;
       case Cloud::Collinear: x = V<double>(u(rng), 0.0, 0.0); break;
-      case Cloud::Duplicates: x = V<double>(u(rng), u(rng), u(rng)); break;  // 2 of 3 repeated below
+      case Cloud::Duplicates: x = u3(); break;  // 2 of 3 repeated below
     }
     const V<S> xs = (c0 + scale * x).cast<S>();
     EXPECT_EQ(p.push(kind == Cloud::Duplicates && i > 0 && i % 3 != 0 ? p.v[i - 1] : xs), dz::Status::Ok);
