@@ -3,22 +3,26 @@
 # safety/**/*.cpp explicit float and double instantiation) for the Cortex-M7 safety
 # co-processor (toolchain/arm-none-eabi.cmake), with the host's safety flags
 # (DZ_SAFETY_FLAGS: -Wall -Wextra -Werror -Wshadow -Wconversion -Wdouble-promotion
-# -Wsign-conversion -fno-exceptions -fno-rtti). Then prints the .text size of each object and
-# the undefined symbols that are double-precision libm functions (a double call from a float
-# instantiation is an accidental double promotion on the target). See docs/target-build.md.
+# -Wsign-conversion -fno-exceptions -fno-rtti, plus dz_safety_headers' -ffp-contract=off).
+# Then reports: the size of each object (arm-none-eabi-size) and per scalar; the undefined libm
+# symbols, and any double libm function called from a float instantiation (an accidental double
+# promotion on the target); float functions executing .f64 instructions; the largest stack
+# frames; and a float-only link probe against newlib-nano. See docs/target-build.md.
 #
 # Usage: toolchain/target-check.sh [build-dir]   (default build/target-m7)
 #        BUILD_TYPE=MinSizeRel|Debug|... toolchain/target-check.sh build/target-m7-os   (default Release)
+#        JOBS=n (default 2), STACK_TOP=n (stack frames listed, default 12)
 # Needs:  apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib   (and libeigen3-dev)
-# Exit status: non-zero if configure or build fails (a warning is an error), or if a float
-# instantiation calls a double libm function.
+# Exit status: non-zero if configure or build fails (a warning is an error), if a float
+# instantiation calls a double libm function, or if the float link probe fails to link or
+# contains a double libm function.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${1:-build/target-m7}
 JOBS=${JOBS:-2}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 
-for tool in arm-none-eabi-g++ arm-none-eabi-size arm-none-eabi-nm arm-none-eabi-ar; do
+for tool in arm-none-eabi-g++ arm-none-eabi-size arm-none-eabi-nm arm-none-eabi-objdump arm-none-eabi-c++filt; do
   command -v "$tool" >/dev/null || {
     echo "target-check: $tool not found (apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)" >&2
     exit 2
@@ -63,12 +67,12 @@ done
 echo
 echo "== double libm calls reached from float instantiations (symbol -> callers) =="
 # Attribute each double call to the function that references it (relocation in that function's
-# own section, thanks to -ffunction-sections) and keep those whose demangled name is a float
-# instantiation (contains <float or (float / float const / Matrix<float).
+# own section, thanks to -ffunction-sections) and keep those whose demangled name mentions float
+# (a float instantiation: dz::f<float>, Matrix<float, ...>, f(float)).
 found=0
 for obj in "${OBJS[@]}"; do
   while read -r sec sym; do
-    fn=$(c++filt <<<"${sec#.text.}")
+    fn=$(arm-none-eabi-c++filt <<<"${sec#.text.}")
     case "$fn" in
       *float*) echo "${obj#"$BUILD_DIR"/safety/CMakeFiles/dz_safety.dir/}: $sym <- $fn"; found=1 ;;
     esac
@@ -85,7 +89,7 @@ echo "== float instantiations executing double-precision (.f64) instructions (co
 f64=0
 for obj in "${OBJS[@]}"; do
   while read -r count sec; do
-    fn=$(c++filt <<<"${sec#.text.}")
+    fn=$(arm-none-eabi-c++filt <<<"${sec#.text.}")
     case "$fn" in
       *float*)
         kinds=$(arm-none-eabi-objdump -d --no-show-raw-insn -j "$sec" "$obj" | awk '/\.f64/ {print $2}' | sort | uniq -c | awk '{printf " %s x%s", $2, $1}')
