@@ -12,7 +12,10 @@ target_compile_definitions(dz_safety_headers INTERFACE EIGEN_NO_MALLOC EIGEN_MPL
 # and on an FMA target (-march=haswell, Cortex-M7/A) they give different roundings, e.g. in the
 # 2x2 determinants of the signed-volume sub-algorithm. INTERFACE: every TU that instantiates the
 # safety templates (tests, sim, benchmarks) compiles them the same way. No-op on x86-64 baseline.
-target_compile_options(dz_safety_headers INTERFACE -ffp-contract=off)
+# -fno-math-errno: sqrt/sqrtf become the bare hardware instruction; otherwise GCC calls libm for
+# negative arguments only to write errno, a global side effect in a core that has none
+# (docs/target-build.md). Results are unchanged (IEEE sqrt either way).
+target_compile_options(dz_safety_headers INTERFACE -ffp-contract=off -fno-math-errno)
 
 file(GLOB_RECURSE DZ_SAFETY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dz_safety STATIC ${DZ_SAFETY_SOURCES})
