@@ -6,7 +6,7 @@
 // A and B are any types with  Vec3<S> support(const Vec3<S>& d) const  (d need not be unit)
 // and  Vec3<S> center() const  (an interior point).
 //
-// Tolerance contract (T = gjk_touch_tolerance<S>(), metres, coordinates within 10 m):
+// Tolerance contract (T = gjk_touch_tolerance<S>(), metres, coordinates within 10 m per component):
 //  * Separated  =>  signed distance(A, B) >= -T  (the shapes overlap by at most T);
 //                   true distance d* in [lower_bound, distance] (gjk_distance: distance is
 //                   the witness length; distance - lower_bound <= T/2 + rel * distance, with
@@ -47,15 +47,19 @@ struct GjkResult {
   bool collides() const { return status != GjkStatus::Separated; }  // CapReached/Degenerate too
 };
 
-// Absolute touch tolerance in metres. It must exceed the rounding error of the support points
-// and of the gap |v| - v.w/|v| for coordinates up to 10 m: float ulp(10 m) = 9.5e-7 m, and the
-// budget of ~8 roundings gives 7.6e-6 < 1e-5 m. Double: ulp(10 m) = 1.8e-15 m, 1e-9 m (1 nm)
-// leaves six orders of magnitude. Both are far below any physical margin (>= 1 mm).
+// Absolute touch tolerance in metres. It must exceed the rounding error of the separation
+// certificate for operands inside the input domain: every coordinate <= 10 m, so Minkowski points
+// w <= 20 m per component, |w| <= 34.6 m. Per unit |v|, with unit roundoff u: the dot product v.w
+// errs by <= gamma_3 |w| = 104u m, each of the two support points by <= sqrt(3) 16u m, the
+// difference w by <= sqrt(3) 20u m: 194u m in all (docs/gjk.md, "Why these values").
+// Float (u = 6.0e-8): 1.16e-5 m, so T = 3e-5 m (2.6x; measured worst overlap behind a Separated
+// answer at the domain corners 3.7e-7 m, tests/gjk/test_gjk_domain_corners.cpp).
+// Double (u = 1.1e-16): 2.2e-14 m, T = 1e-9 m (1 nm). Both are far below any physical margin.
 template <class S>
 constexpr S gjk_touch_tolerance();
 template <>
 constexpr float gjk_touch_tolerance<float>() {
-  return 1e-5f;
+  return 3e-5f;
 }
 template <>
 constexpr double gjk_touch_tolerance<double>() {

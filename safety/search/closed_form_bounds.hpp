@@ -37,7 +37,7 @@ struct Quadratic {
 // two implementations classify near-contact alike; rounding can otherwise place a point lying on
 // the link at 1e-17 m and, for a link moving perpendicular to itself, eq. (3) would hold there.
 template <class S>
-constexpr S contact_tolerance() { return sizeof(S) >= sizeof(double) ? S(1e-9) : S(1e-5); }
+constexpr S contact_tolerance() { return sizeof(S) >= sizeof(double) ? S(1e-9) : S(3e-5); }
 
 namespace cf_detail {
 
