@@ -272,8 +272,9 @@ TEST(Gjk, FastPolytopeScanEqualsShapeSupport) {
 //  * liveness: a separated pair may read a collision only as Degenerate (never Intersecting or
 //    CapReached) and only inside the float band d <= sqrt(kRoundings eps_f) L: float cannot
 //    certify a gap d once the direction of v, known to ~kRoundings eps_f L / d, costs more than d
-//    on a feature of length ~L (docs/gjk.md "Float liveness band"; kRoundings = 8 is the rounding
-//    budget of T). L = 2.6 m bounds every coordinate and feature here.
+//    on a feature of length ~L (docs/gjk.md "Float liveness band"; kRoundings = 8 roundings in
+//    forming v, a few per coordinate of the signed-volume solve). L = 2.6 m bounds every
+//    coordinate and feature here. Measured: the one false alarm sits at 0.39 of the band.
 // The float conversion of the inputs moves the exact distance by less than kConv (2 shapes x
 // |rounding| <= sqrt(3) ulp(2.6 m) / 2 = 2.1e-7 each).
 TEST(Gjk, FloatMatchesDouble) {

@@ -27,7 +27,7 @@ constexpr int kPairs = 20000;
 constexpr int kGuesses = 9;
 constexpr double kBand = 1e-6;  // |distance| below this: both answers are admissible (touching)
 // Double liveness band sqrt(kRoundings eps) L (L = 3 m bounds the zoo's coordinates, kRoundings = 8
-// the rounding budget of T): below it the direction of v is known only to ~8 eps L / d, so the
+// roundings in forming v, as in test_gjk's float band): below it the direction of v is known only to ~8 eps L / d, so the
 // last support plane can lose ~d and a warm and a cold run (different simplex paths) may end on
 // a rounding stall at different lower bounds (gjk.hpp: "unless a rounding stall ended the
 // iteration"). The band is inside kBand, where even opposite collides() answers are admissible,
