@@ -40,7 +40,8 @@ struct GjkResult {
                                        // gjk_intersect leaves them zero)
   Vec3<S> witness_b{Vec3<S>::Zero()};
   // When Separated: the certifying axis n (unnormalised, from A towards B):
-  // -h_A(n/|n|) - h_B(-n/|n|) >= lower_bound, i.e. a separating plane (up to rounding).
+  // -h_A(n/|n|) - h_B(-n/|n|) >= lower_bound, i.e. a separating plane (up to rounding when
+  // lower_bound > 0; when lower_bound was clamped to 0, up to T/2: tests/gjk/test_gjk_warm.cpp).
   Vec3<S> axis{Vec3<S>::Zero()};
   std::uint32_t iterations{0};
   std::uint32_t support_calls{0};  // calls of A.support plus calls of B.support (work counter)

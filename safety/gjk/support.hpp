@@ -17,17 +17,6 @@
 namespace dz {
 namespace gjk_detail {
 
-template <class S, class Shape>
-inline Vec3<S> support(const Shape& shape, const Vec3<S>& d) {
-  return shape.support(d);
-}
-
-// Interior point of the shape (GJK's start point; its NaN check covers every vertex).
-template <class S, class Shape>
-inline Vec3<S> center(const Shape& shape) {
-  return shape.center();
-}
-
 // Vertex-list shapes expose  hull_vertices()  (pointer) and  hull_vertex_count()  (0 when
 // empty/unbuilt/invalid) and a compile-time kHullCapacity; their support(d) must be
 // argmax_dot over that list (ConvexPolytope, SampledHull).

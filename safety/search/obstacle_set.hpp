@@ -58,7 +58,11 @@ class ObstacleSet {
   // GJK that reports Separated for overlaps up to that depth then still never misses a collision
   // with the uninflated shape. Storage is ~120 kB (double) / ~60 kB (float): give the set static
   // storage on the target, not the stack.
-  explicit ObstacleSet(S touch_tolerance = gjk_touch_tolerance<S>()) : touch_tol_(touch_tolerance) {}
+  explicit ObstacleSet(S touch_tolerance = gjk_touch_tolerance<S>()) : touch_tol_(touch_tolerance) {
+    // `{}` does not zero Eigen's fixed-size vectors (docs/numerics.md, the WireModel defect):
+    // zero the pool so that no byte of the set is ever indeterminate.
+    for (std::size_t i = 0; i < kVertexCapacity; ++i) pool_[i] = Vec3<S>::Zero();  // bound: kVertexCapacity
+  }
 
   // All add_* take the human margin (>= 0, m) and an optional input index (default: the running
   // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error the
@@ -265,7 +269,7 @@ class ObstacleSet {
   }
 
   ObstacleShape<S> shapes_[kCapacity]{};
-  Vec3<S> pool_[kVertexCapacity]{};
+  Vec3<S> pool_[kVertexCapacity];  // zeroed by the constructor
   std::size_t n_{0};
   std::size_t n_vertices_{0};
   int next_ordinal_{0};

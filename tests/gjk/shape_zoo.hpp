@@ -52,7 +52,12 @@ decltype(auto) visit(const Shape<S>& x, F&& f) {
   return f(x.z);
 }
 
-inline double rf(double x) { return static_cast<double>(static_cast<float>(x)); }
+// Round through float. The volatile store keeps gcc 12.2's SLP vectoriser from dropping the
+// double -> float -> double round trip of neighbouring values (docs/numerics.md).
+inline double rf(double x) {
+  volatile float f = static_cast<float>(x);
+  return static_cast<double>(f);
+}
 inline V rf(const V& v) { return V(rf(v.x()), rf(v.y()), rf(v.z())); }
 
 inline Shape<float> to_float(const Shape<double>& d) {

@@ -249,34 +249,8 @@ TEST(Gjk, DegenerateShapes) {
   EXPECT_NEAR(r.distance, 0.5, dtol(0.5));
 }
 
-TEST(Gjk, FastPolytopeScanEqualsShapeSupport) {
-  std::mt19937 rng(13);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (int k = 0; k < 300; ++k) {
-    ConvexPolytope<double> p;
-    const int nv = 1 + k % 128;
-    for (int i = 0; i < nv; ++i) ASSERT_EQ(p.push(draw3(n, rng)), dz::Status::Ok);
-    if (k % 3 == 0) p.v[nv / 2] = p.v[nv - 1];  // a tie: lowest index wins in both
-    for (int j = 0; j < 20; ++j) {
-      const V d = draw3(n, rng);
-      EXPECT_EQ(dz::gjk_detail::support(p, d), p.support(d));
-    }
-    const V d = p.v[nv - 1];  // direction of an existing vertex
-    EXPECT_EQ(dz::gjk_detail::support(p, d), p.support(d));
-  }
-}
+// The packed vertex-list scan GJK uses is checked in tests/gjk/test_packed_support.cpp.
 
-// Float against the exact (double) reference, per the float contract (gjk.hpp, docs/gjk.md):
-//  * safety: overlap > T_f  =>  collides(); Separated  =>  overlap <= T_f, lower_bound below the
-//    exact distance, and beyond the touch band the float distance within T_f + rel d of it;
-//  * liveness: a separated pair may read a collision only as Degenerate (never Intersecting or
-//    CapReached) and only inside the float band d <= sqrt(kRoundings eps_f) L: float cannot
-//    certify a gap d once the direction of v, known to ~kRoundings eps_f L / d, costs more than d
-//    on a feature of length ~L (docs/gjk.md "Float liveness band"; kRoundings = 8 roundings in
-//    forming v, a few per coordinate of the signed-volume solve). L = 2.6 m bounds every
-//    coordinate and feature here. Measured: the one false alarm sits at 0.39 of the band.
-// The float conversion of the inputs moves the exact distance by less than kConv (2 shapes x
-// |rounding| <= sqrt(3) ulp(2.6 m) / 2 = 2.1e-7 each).
 TEST(Gjk, FloatMatchesDouble) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

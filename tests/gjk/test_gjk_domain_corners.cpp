@@ -53,7 +53,7 @@ TEST(GjkDomainCorners, RoundConeSdfReference) {
   EXPECT_NEAR(double(round_cone_sdf({1, 3, 0}, a, b, 1, 1)), 2.0, 1e-15);
   EXPECT_NEAR(double(round_cone_sdf({-3, 0, 0}, a, b, 1, 1)), 2.0, 1e-15);
   EXPECT_NEAR(double(round_cone_sdf({1, 0, 0}, a, b, 1, 1)), -1.0, 1e-15);
-  EXPECT_NEAR(double(round_cone_sdf({5, 0, 0}, a, b, 3, 0.5)), 2.0, 1e-15);   // beyond cap b side of the big ball
+  EXPECT_NEAR(double(round_cone_sdf({5, 0, 0}, a, b, 3, 0.5L)), 2.0, 1e-15);   // beyond cap b side of the big ball
   EXPECT_NEAR(double(round_cone_sdf({0, 7, 0}, a, {1, 0, 0}, 5, 1)), 2.0, 1e-15);  // ball a contains b
   // A true cone (r_b = 0): behind ball a, beyond the apex, and on the mantle's normal.
   const P3 c{4, 0, 0};
