@@ -141,15 +141,15 @@ TEST(PackedSupport, NonFiniteDirectionGivesVertexZero) {
 
 // The same polytope behind an interface without hull_vertices(): GJK then calls the shape's own
 // support, so comparing the two runs isolates the packed path.
-template <class S>
+template <class Shape>
 struct OwnSupportOnly {
-  const dz::ConvexPolytope<S>* p;
-  V<S> support(const V<S>& d) const { return p->support(d); }
-  V<S> center() const { return p->center(); }
+  const Shape* p;
+  auto support(const decltype(p->center())& d) const { return p->support(d); }
+  auto center() const { return p->center(); }
 };
 static_assert(dz::gjk_detail::is_vertex_list<double, dz::ConvexPolytope<double>>::value, "packed path");
 static_assert(dz::gjk_detail::is_vertex_list<double, dz::SampledHull200<double>>::value, "packed path");
-static_assert(!dz::gjk_detail::is_vertex_list<double, OwnSupportOnly<double>>::value, "own path");
+static_assert(!dz::gjk_detail::is_vertex_list<double, OwnSupportOnly<dz::ConvexPolytope<double>>>::value, "own path");
 static_assert(!dz::gjk_detail::is_vertex_list<double, dz::ConvexPolytope<float>>::value, "scalar mismatch");
 
 template <class S>
@@ -160,7 +160,7 @@ void gjk_identical() {
   const std::size_t trials = 4000;
   for (std::size_t t = 0; t < trials; ++t) {
     const dz::ConvexPolytope<S> p = make_cloud<S>(kClouds[t % 2], 20 + t % 100, rng);
-    const OwnSupportOnly<S> q{&p};
+    const OwnSupportOnly<dz::ConvexPolytope<S>> q{&p};
     dz::DangerZone<S> z;
     const V<double> c = p.center().template cast<double>();
     const V<double> oa = c + 0.6 * gauss3<double>(rng);
@@ -183,11 +183,7 @@ void gjk_identical() {
     // Sampled hull as the vertex-list shape on the other side.
     dz::SampledHull200<S> h;
     ASSERT_EQ(h.build(z), dz::Status::Ok);
-    struct HullOwn {
-      const dz::SampledHull200<S>* h;
-      V<S> support(const V<S>& d) const { return h->support(d); }
-      V<S> center() const { return h->center(); }
-    } ho{&h};
+    const OwnSupportOnly<dz::SampledHull200<S>> ho{&h};
     const auto g = dz::gjk_intersect<S>(h, p);
     const auto k = dz::gjk_intersect<S>(ho, q);
     ASSERT_EQ(g.status, k.status);
