@@ -11,6 +11,7 @@
 
 #include "safety/danger_zone/link_state.hpp"
 #include "safety/search/braking.hpp"
+#include "tests/search/draw3.hpp"
 
 namespace dz {
 namespace bf {
@@ -68,7 +69,7 @@ inline double sphere_K(const LinkState<double>& l, const Vec3<double>& c, double
 
 inline Vec3<double> rand_vec(std::mt19937& rng, double scale) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  return scale * Vec3<double>(U(rng), U(rng), U(rng));
+  return scale * dz::test::draw3<Vec3<double>>(U, rng);
 }
 
 // Random link state: rigid-ish motions (rotation + translation) or arbitrary endpoint velocities.
@@ -100,7 +101,8 @@ inline LinkState<double> rand_link(std::mt19937& rng) {
 // A point near the link (within ~scale of a random point of the segment).
 inline Vec3<double> near_point(std::mt19937& rng, const LinkState<double>& l, double scale) {
   std::uniform_real_distribution<double> P(-0.2, 1.2);
-  return l.r(P(rng)) + rand_vec(rng, scale);
+  const double s = P(rng);  // sequenced before rand_vec's draws
+  return l.r(s) + rand_vec(rng, scale);
 }
 
 inline BrakingLaw<double> rand_law(std::mt19937& rng) {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "test_delta_search_util.hpp"
+#include "tests/search/draw3.hpp"
 
 using namespace dz;
 using namespace dz_test;
@@ -95,9 +96,11 @@ TEST(DeltaSearch, VerifiedAndOptimalOnRandomScenes) {
       qd[j] = 0.8 * u(rng) * chain.qd_max[j];
     }
     auto set = make_set();
-    for (int k = 0; k < 5; ++k)
-      ASSERT_EQ(set->add_sphere({0.9 * u(rng), 0.9 * u(rng), 0.6 + 0.6 * u(rng)}, 0.05 + 0.05 * (u(rng) + 1), 0.0),
-                Status::Ok);
+    for (int k = 0; k < 5; ++k) {
+      const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+      const D r = 0.05 + 0.05 * (u(rng) + 1);
+      ASSERT_EQ(set->add_sphere({0.9 * e.x(), 0.9 * e.y(), 0.6 + 0.6 * e.z()}, r, 0.0), Status::Ok);
+    }
     const auto cfg = (trial % 2) ? config<D>() : adaptive_config<D>(chain);
     const auto r = delta_search(chain, q, qd, *set, cfg);
     ASSERT_EQ(r.status, Status::Ok);
@@ -244,7 +247,7 @@ TEST(ObstacleSet, InflationIsSupersetAndBoundsContainShapes) {
   const D margin = 0.05;
   Vec3<D> tri[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0.5}};
   Vec3<D> poly[8];
-  for (auto& p : poly) p = Vec3<D>(u(rng), u(rng), u(rng));
+  for (auto& p : poly) p = dz::test::draw3<Vec3<D>>(u, rng);
   ASSERT_EQ(set->add_point({1, 2, 3}, margin), Status::Ok);
   ASSERT_EQ(set->add_sphere({-1, 0, 1}, 0.3, margin), Status::Ok);
   ASSERT_EQ(set->add_capsule({0, 0, 0}, {0, 0, 1}, 0.2, margin), Status::Ok);
@@ -254,7 +257,7 @@ TEST(ObstacleSet, InflationIsSupersetAndBoundsContainShapes) {
   EXPECT_EQ(set->shape(3).input_index, 3);
   const D rho = margin + gjk_touch_tolerance<D>();
   for (int t = 0; t < 500; ++t) {
-    const Vec3<D> d(u(rng), u(rng), u(rng));
+    const Vec3<D> d = dz::test::draw3<Vec3<D>>(u, rng);
     const Vec3<D> du = d.normalized();
     // support value of the inflated shape = support value of the raw shape + rho |d|
     EXPECT_NEAR(d.dot(set->support(0, d)), d.dot(Vec3<D>(1, 2, 3)) + rho * d.norm(), 1e-12);
@@ -281,7 +284,8 @@ TEST(DeltaSearch, ShrinkingObstaclesNeverLowersDelta) {
     Vec3<D> c[4];
     D r[4];
     for (int k = 0; k < 4; ++k) {
-      c[k] = Vec3<D>(0.8 * u(rng), 0.8 * u(rng), 0.8 + 0.5 * u(rng));
+      const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+      c[k] = Vec3<D>(0.8 * e.x(), 0.8 * e.y(), 0.8 + 0.5 * e.z());
       r[k] = 0.1 + 0.05 * u(rng);
     }
     D prev = -1;

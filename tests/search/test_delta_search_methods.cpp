@@ -5,6 +5,7 @@
 
 #include "safety/search/closed_form.hpp"
 #include "test_delta_search_util.hpp"
+#include "tests/search/draw3.hpp"
 
 using namespace dz;
 using namespace dz_test;
@@ -31,14 +32,22 @@ struct RandomScene {
     LinkState<D> links[kMaxJoints + 1];
     const std::size_t n = links_of(chain, q, qd, links);
     for (int k = 0; k < 6; ++k) {
-      const Vec3<D> c = points_only ? Vec3<D>(links[std::size_t(k) % n].r(0.5 * (u(rng) + 1)) +
-                                              0.35 * Vec3<D>(u(rng), u(rng), u(rng)))
-                                    : Vec3<D>(0.9 * u(rng), 0.9 * u(rng), 0.7 + 0.6 * u(rng));
+      Vec3<D> c;
+      if (points_only) {
+        const D s = 0.5 * (u(rng) + 1);
+        const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+        c = links[std::size_t(k) % n].r(s) + 0.35 * e;
+      } else {
+        const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+        c = Vec3<D>(0.9 * e.x(), 0.9 * e.y(), 0.7 + 0.6 * e.z());
+      }
       if (points_only) {
         points[n_points++] = c;
         EXPECT_EQ(set->add_point(c), Status::Ok);
       } else {
-        EXPECT_EQ(set->add_capsule(c, c + Vec3<D>(0.1 * u(rng), 0.1 * u(rng), 0.3), 0.08, 0.02), Status::Ok);
+        const D ex = 0.1 * u(rng);
+        const D ey = 0.1 * u(rng);
+        EXPECT_EQ(set->add_capsule(c, c + Vec3<D>(ex, ey, 0.3), 0.08, 0.02), Status::Ok);
       }
     }
   }

@@ -5,6 +5,7 @@
 
 #include "safety/search/swept_distance.hpp"
 #include "test_delta_search_util.hpp"
+#include "tests/search/draw3.hpp"
 
 using namespace dz;
 using namespace dz_test;
@@ -36,12 +37,12 @@ struct Case {
 Case random_case(std::mt19937& rng, int kind) {
   std::uniform_real_distribution<D> u(-1, 1), p(0, 1);
   Case c;
-  c.z.o_a = Vec3<D>(u(rng), u(rng), u(rng));
-  c.z.o_b = c.z.o_a + 0.8 * Vec3<D>(u(rng), u(rng), u(rng));
+  c.z.o_a = dz::test::draw3<Vec3<D>>(u, rng);
+  c.z.o_b = c.z.o_a + 0.8 * dz::test::draw3<Vec3<D>>(u, rng);
   c.z.R_a = 0.3 * p(rng);
   c.z.R_b = 0.3 * p(rng);
-  c.ca = Vec3<D>(u(rng), u(rng), u(rng));
-  c.cb = c.ca + 0.6 * Vec3<D>(u(rng), u(rng), u(rng));
+  c.ca = dz::test::draw3<Vec3<D>>(u, rng);
+  c.cb = c.ca + 0.6 * dz::test::draw3<Vec3<D>>(u, rng);
   c.r = 0.2 * p(rng);
   switch (kind % 8) {
     case 1: c.cb = c.ca; break;                      // sphere / point obstacle
@@ -110,10 +111,11 @@ TEST(SweptDistance, DeltaSearchClosedFormMatchesGjkAndIsVerified) {
     }
     auto set = std::make_unique<ObstacleSet<D>>(gjk_touch_tolerance<D>());
     for (int k = 0; k < 6; ++k) {
-      const Vec3<D> c(0.9 * u(rng), 0.9 * u(rng), 0.8 + 0.6 * u(rng));
+      const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+      const Vec3<D> c(0.9 * e.x(), 0.9 * e.y(), 0.8 + 0.6 * e.z());
       if (k % 3 == 0) ASSERT_EQ(set->add_point(c, 0.02), Status::Ok);
       else if (k % 3 == 1) ASSERT_EQ(set->add_sphere(c, 0.08, 0.02), Status::Ok);
-      else ASSERT_EQ(set->add_capsule(c, c + 0.3 * Vec3<D>(u(rng), u(rng), u(rng)), 0.06, 0.02), Status::Ok);
+      else ASSERT_EQ(set->add_capsule(c, c + 0.3 * dz::test::draw3<Vec3<D>>(u, rng), 0.06, 0.02), Status::Ok);
     }
     for (ZoneMethod m : {ZoneMethod::Analytic, ZoneMethod::Exact}) {
       auto cg = config<D>(m);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "test_delta_search_util.hpp"
+#include "tests/search/draw3.hpp"
 
 using namespace dz;
 using namespace dz_test;
@@ -61,7 +62,9 @@ TEST(DeltaSearchWcet, AdversarialCrowdAroundEveryLink) {
   std::uniform_real_distribution<D> u(-1, 1);
   for (int k = 0; k < 120; ++k) {
     const LinkState<D>& l = links[std::size_t(k) % n];
-    const Vec3<D> c = l.r(0.5 * (u(rng) + 1)) + 0.2 * Vec3<D>(u(rng), u(rng), u(rng)) + 0.1 * l.v_b;
+    const D s = 0.5 * (u(rng) + 1);
+    const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+    const Vec3<D> c = l.r(s) + 0.2 * e + 0.1 * l.v_b;
     switch (k % 5) {
       case 0: ASSERT_EQ(set->add_point(c), Status::Ok); break;
       case 1: ASSERT_EQ(set->add_sphere(c, 0.02), Status::Ok); break;
@@ -109,8 +112,9 @@ TEST(DeltaSearchWcet, AdversarialShellAheadOfEveryLink) {
     const LinkState<D>& l = links[std::size_t(k) % n];
     const D s = u(rng);
     if (l.v(s).norm() < 0.5) continue;  // keep off the link segment itself (delta > 0)
-    const Vec3<D> c = l.r(s) + (0.2 + 0.8 * u(rng)) * 0.2823 * l.v(s) +
-                      0.002 * Vec3<D>(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+    const D t = 0.2 + 0.8 * u(rng);
+    const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng) - Vec3<D>(0.5, 0.5, 0.5);
+    const Vec3<D> c = l.r(s) + t * 0.2823 * l.v(s) + 0.002 * e;
     ASSERT_EQ(set->add_sphere(c, 0.002 + 0.003 * u(rng)), Status::Ok);
   }
   ASSERT_EQ(set->size(), 240u);
@@ -146,11 +150,17 @@ TEST(DeltaSearchWcet, RandomScenesNeverExceedTheBound) {
     auto set = std::make_unique<ObstacleSet<D>>(gjk_touch_tolerance<D>());
     const int m = 1 + int(rng() % 30);
     for (int k = 0; k < m; ++k) {
-      const Vec3<D> c(u(rng), u(rng), 0.8 + 0.7 * u(rng));
-      if (k % 2)
-        ASSERT_EQ(set->add_capsule(c, c + 0.3 * Vec3<D>(u(rng), u(rng), u(rng)), 0.05 + 0.05 * (u(rng) + 1), 0.01), Status::Ok);
-      else
-        ASSERT_EQ(set->add_triangle(c, c + 0.1 * Vec3<D>(u(rng), u(rng), u(rng)), c + 0.1 * Vec3<D>(u(rng), u(rng), u(rng))), Status::Ok);
+      const Vec3<D> c0 = dz::test::draw3<Vec3<D>>(u, rng);
+      const Vec3<D> c(c0.x(), c0.y(), 0.8 + 0.7 * c0.z());
+      if (k % 2) {
+        const Vec3<D> e = dz::test::draw3<Vec3<D>>(u, rng);
+        const D r = 0.05 + 0.05 * (u(rng) + 1);
+        ASSERT_EQ(set->add_capsule(c, c + 0.3 * e, r, 0.01), Status::Ok);
+      } else {
+        const Vec3<D> e1 = dz::test::draw3<Vec3<D>>(u, rng);
+        const Vec3<D> e2 = dz::test::draw3<Vec3<D>>(u, rng);
+        ASSERT_EQ(set->add_triangle(c, c + 0.1 * e1, c + 0.1 * e2), Status::Ok);
+      }
     }
     const ZoneMethod methods[3] = {ZoneMethod::Analytic, ZoneMethod::Sampled, ZoneMethod::Exact};
     auto cfg = (trial % 2) ? config<D>(methods[trial % 3], trial % 5 == 0 ? 1e-6 : 1e-3)

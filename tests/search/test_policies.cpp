@@ -8,6 +8,7 @@
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
 #include "safety/search/margins.hpp"
+#include "tests/search/draw3.hpp"
 
 namespace dz {
 namespace {
@@ -230,8 +231,8 @@ TEST(Clearance, Eq18ImpliesEq15) {
   std::uniform_real_distribution<double> U(-1.0, 1.0), P(0.0, 1.0);
   int holds18 = 0, holds18_not15 = 0, not18 = 0;
   for (int i = 0; i < 200000; ++i) {
-    const Vec3<double> r_os(U(rng), U(rng), U(rng));
-    const Vec3<double> v_s = 3.0 * Vec3<double>(U(rng), U(rng), U(rng));
+    const Vec3<double> r_os = dz::test::draw3<Vec3<double>>(U, rng);
+    const Vec3<double> v_s = 3.0 * dz::test::draw3<Vec3<double>>(U, rng);
     const double Tb = 0.01 + 0.5 * P(rng);
     const double Delta = 0.3 * P(rng);
     const double d_min = r_os.norm() * (0.05 + 0.95 * P(rng));  // d_min <= |r_os|

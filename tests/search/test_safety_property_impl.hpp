@@ -21,6 +21,7 @@
 #include "safety/search/clearance.hpp"
 #include "safety/search/closed_form.hpp"
 #include "safety/search/delta_search.hpp"
+#include "tests/search/draw3.hpp"
 
 namespace dz_safety_prop {
 using namespace dz;
@@ -222,15 +223,17 @@ void run_scenario(std::mt19937& rng, ShardStats& st) {
     Obs& o = obs[j];
     o.kind = int(rng() % 3);
     const LinkState<double>& l = links[rng() % nl];
-    Vec3<double> dir(2 * U(rng) - 1, 2 * U(rng) - 1, 2 * U(rng) - 1);
+    Vec3<double> dir = 2.0 * dz::test::draw3<Vec3<double>>(U, rng) - Vec3<double>(1, 1, 1);
     dir = dir.norm() > 0 ? Vec3<double>(dir / dir.norm()) : Vec3<double>(1, 0, 0);
-    o.a = l.r(-0.2 + 1.4 * U(rng)) + (0.1 + 1.4 * U(rng)) * dir;
+    const double s_a = -0.2 + 1.4 * U(rng);  // one draw per statement (docs/numerics.md)
+    const double t_a = 0.1 + 1.4 * U(rng);
+    o.a = l.r(s_a) + t_a * dir;
     o.b = o.a;
     o.r = 0;
     o.margin = margin_scale * U(rng);
     if (o.kind == 1) o.r = 0.2 * U(rng);
     if (o.kind == 2) {
-      o.b = o.a + 0.4 * Vec3<double>(2 * U(rng) - 1, 2 * U(rng) - 1, 2 * U(rng) - 1);
+      o.b = o.a + 0.4 * (2.0 * dz::test::draw3<Vec3<double>>(U, rng) - Vec3<double>(1, 1, 1));
       o.r = 0.15 * U(rng);
     }
     // Round-trip through S so the check sees exactly the search's obstacle.
