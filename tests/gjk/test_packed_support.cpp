@@ -152,6 +152,15 @@ static_assert(dz::gjk_detail::is_vertex_list<double, dz::SampledHull200<double>>
 static_assert(!dz::gjk_detail::is_vertex_list<double, OwnSupportOnly<dz::ConvexPolytope<double>>>::value, "own path");
 static_assert(!dz::gjk_detail::is_vertex_list<double, dz::ConvexPolytope<float>>::value, "scalar mismatch");
 
+// Two GJK runs that must be the same iteration: same answer, same work, same bound.
+template <class R>
+void expect_same_run(const R& a, const R& b) {
+  ASSERT_EQ(a.status, b.status);
+  ASSERT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.support_calls, b.support_calls);
+  ASSERT_EQ(a.lower_bound, b.lower_bound);
+}
+
 template <class S>
 void gjk_identical() {
   std::mt19937 rng(13u);
@@ -170,13 +179,10 @@ void gjk_identical() {
     z.R_b = static_cast<S>(0.01 + 0.3 * u(rng));
     const auto a = dz::gjk_intersect<S>(z, p);
     const auto b = dz::gjk_intersect<S>(z, q);
-    ASSERT_EQ(a.status, b.status);
-    ASSERT_EQ(a.iterations, b.iterations);
-    ASSERT_EQ(a.support_calls, b.support_calls);
-    ASSERT_EQ(a.lower_bound, b.lower_bound);
+    expect_same_run(a, b);
     const auto e = dz::gjk_distance<S>(z, p);
     const auto f = dz::gjk_distance<S>(z, q);
-    ASSERT_EQ(e.status, f.status);
+    expect_same_run(e, f);
     ASSERT_EQ(e.distance, f.distance);
     ASSERT_EQ(e.witness_b, f.witness_b);
     collide += a.collides() ? 1u : 0u;
@@ -186,9 +192,7 @@ void gjk_identical() {
     const OwnSupportOnly<dz::SampledHull200<S>> ho{&h};
     const auto g = dz::gjk_intersect<S>(h, p);
     const auto k = dz::gjk_intersect<S>(ho, q);
-    ASSERT_EQ(g.status, k.status);
-    ASSERT_EQ(g.support_calls, k.support_calls);
-    ASSERT_EQ(g.lower_bound, k.lower_bound);
+    expect_same_run(g, k);
     sampled_collide += g.collides() ? 1u : 0u;
   }
   std::printf("[packed gjk %s] %zu pairs: %zu / %zu (sampled) colliding, all identical\n",
