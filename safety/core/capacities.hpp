@@ -57,6 +57,15 @@ inline constexpr double kMaxClearance = 2.0;
 // (eq. 14). Real stops take < 2 s; 10 s leaves margin. Protects: the zone scale delta*T_b/2 and
 // products like T_b (r_o - r_s).v_s from overflow (the 1e200 s bug).
 inline constexpr double kMaxBrakingTime = 10.0;
+// rad. |q_i| of every joint value and every joint limit (DhChain::validate: q_min >= -this,
+// q_max <= this); the delta-search also refuses q outside the chain's own [q_min, q_max] and
+// |qd_n,i| > qd_max,i (check_joint_limits). 64 rad (10.2 turns) covers every supported robot
+// (the Comau's +-2700 deg joint 6 is 47.1 rad). Protects: the FK error budget. dh_step forms
+// cos/sin(q + theta) by the angle-addition formula, so the argument rounding u |q + theta| of the
+// naive sum (5.7e-4 m at q = 1e4 rad in float) never enters; what remains is the accuracy of
+// sin/cos at |q| <= 64 rad, verified by tests/search/test_review_regressions.cpp (JointDomain.*)
+// against long double, and the float FK error there (docs/safety-domain.md, "FK error budget").
+inline constexpr double kMaxJointAngle = 64.0;
 // m/s. Euclidean norm |v| of every frame-origin velocity at the nominal qd_n (delta = 1).
 // Cobots move < 2 m/s, industrial arms < 10 m/s. Protects: k |v| and |v|^2 from overflow.
 inline constexpr double kMaxLinkSpeed = 100.0;

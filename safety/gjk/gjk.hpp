@@ -12,7 +12,9 @@
 //                   the witness length; distance - lower_bound <= T/2 + rel * distance, with
 //                   rel = gjk_rel_tolerance<S>(), unless a rounding stall ended the iteration;
 //                   with a stop_gap > T/2: <= stop_gap + rel * distance, and lower_bound > 0).
-//  Warm start (overloads taking a guess): same contract, the guess only changes the start.
+//  Warm start (overloads taking a guess): same contract, the guess only changes the start. Not
+//    always the same answer: inside float's liveness band (below) one start may certify
+//    Separated where the other reads Degenerate; both answers obey the contract.
 //  * overlap > T  =>  collides().
 //  * distance > T  =>  Separated in double; in float only beyond ~sqrt(eps) x feature length
 //    (~1e-3 m for 1 m features), nearer pairs may read Degenerate (measured, docs/gjk.md).

@@ -64,7 +64,8 @@ struct DhChain {
   std::size_t n_frames() const { return n_links() + 1; }
 
   // InvalidArgument if n_joints is not in [1, N]; NonFinite if an active entry is NaN/Inf;
-  // OutOfRange if q_min >= q_max, qd_max <= 0, qdd_max <= 0 or clearance < 0.
+  // OutOfRange if q_min >= q_max, a limit beyond +-kMaxJointAngle (the FK domain,
+  // capacities.hpp), qd_max <= 0, qdd_max <= 0 or clearance < 0.
   Status validate() const {
     if (n_joints < 1 || n_joints > N) return Status::InvalidArgument;
     if (convention != DhConvention::Standard && convention != DhConvention::Modified)
@@ -82,6 +83,8 @@ struct DhChain {
     for (std::size_t i = 0; i < n_joints; ++i) {  // bound: N
       if (!(q_min[i] < q_max[i]) || !(qd_max[i] > S(0)) || !(qdd_max[i] > S(0)))
         return Status::OutOfRange;
+      if (!(q_min[i] >= -S(kMaxJointAngle)) || !(q_max[i] <= S(kMaxJointAngle)))
+        return Status::OutOfRange;
     }
     for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1
       if (!(clearance[i] >= S(0))) return Status::OutOfRange;
@@ -90,8 +93,11 @@ struct DhChain {
   }
 };
 
-// Ok if q_min <= q <= q_max and |qd| <= qd_max on every active joint.
-// InvalidArgument for an invalid chain, NonFinite for NaN/Inf in q or qd, else OutOfRange.
+// Ok if q_min <= q <= q_max and |qd| <= qd_max on every active joint (the limits lie within
+// +-kMaxJointAngle by validate(), so this also enforces the FK domain). Every robot-level entry
+// of the core (delta_search, closed_form_delta) calls it with qd = qd_n: a state outside the
+// limits answers OutOfRange, delta = 0. InvalidArgument for an invalid chain, NonFinite for NaN/Inf
+// in q or qd, else OutOfRange.
 template <class S, std::size_t N>
 Status check_joint_limits(const DhChain<S, N>& chain, const kin_detail::JointArg<S, N>& q,
                           const kin_detail::JointArg<S, N>& qd) {

@@ -19,6 +19,13 @@ struct WireModel {
   std::size_t n_joints{0};
   Vec3<S> joint_axis[N]{};             // unit axis w_j of joint j (0-based)
   Vec3<S> joint_point[N]{};            // a point p_j on that axis
+  // Angular velocity of link i (segment O_i -> O_{i+1}): sum of qd_j w_j over the joints j <= i
+  // (every joint for the flange link). Standard DH: exactly the joints that rotate the segment.
+  // Modified DH: those (j < i) plus joint i, whose axis z_{i+1} passes through O_{i+1}: the
+  // physical link the segment stands for spins with it (the Panda's base column O0 -> O1 lies on
+  // joint 1's axis), so the sum is conservative. A link spinning about its own segment has still
+  // end points but a moving surface when it is thick (eqs. 15-18): link_moves(), link_state.hpp.
+  Vec3<S> link_omega[N + 1]{};
   // Eigen's fixed-size default constructor leaves the coefficients UNINITIALISED, so the `{}`
   // above does not zero these arrays: a frame never written (k >= n_frames, or O0 / v0 of a
   // hand-built model) would hold indeterminate values, and reading them is undefined behaviour
@@ -33,6 +40,7 @@ struct WireModel {
       joint_axis[j].setZero();
       joint_point[j].setZero();
     }
+    for (std::size_t i = 0; i < N + 1; ++i) link_omega[i].setZero();  // bound: N + 1
   }
   // Jacobian column of origin k w.r.t. joint j (0-based): zero if joint j does not move O_k.
   Vec3<S> jacobian(std::size_t k, std::size_t j) const {
@@ -50,8 +58,12 @@ namespace kin_detail {
 // One DH step: rotation and translation of A_i expressed in the previous frame.
 template <class S>
 inline void dh_step(DhConvention conv, const DhRow<S>& r, S q, Mat3<S>& R, Vec3<S>& t) {
-  const S th = q + r.theta_offset;
-  const S ct = std::cos(th), st = std::sin(th);
+  // cos/sin(q + theta) by angle addition: the rounding of the sum q + theta (u |q + theta|, i.e.
+  // 5.7e-4 m of frame error at q = 1e4 rad in float) never occurs; the error is a few u whatever
+  // |q| <= kMaxJointAngle (capacities.hpp). theta = 0 gives cos q, sin q exactly.
+  const S cq = std::cos(q), sq = std::sin(q);
+  const S co = std::cos(r.theta_offset), so = std::sin(r.theta_offset);
+  const S ct = cq * co - sq * so, st = sq * co + cq * so;
   const S ca = std::cos(r.alpha), sa = std::sin(r.alpha);
   if (conv == DhConvention::Standard) {
     // Rz(th) Rx(alpha); t = (a cos th, a sin th, d)
@@ -119,8 +131,18 @@ Status wire_model(const DhChain<S, N>& chain, const kin_detail::JointArg<S, N>& 
     }
     w.velocity[k] = v;
   }
+  // omega_i = sum qd_j w_j over the joints that rotate link i (see WireModel::link_omega).
+  for (std::size_t i = 0; i + 1 < w.n_frames; ++i) {  // bound: N + 1
+    Vec3<S> om = Vec3<S>::Zero();
+    const std::size_t nj = i + 1 < n ? i + 1 : n;
+    for (std::size_t j = 0; j < nj; ++j) om += w.joint_axis[j] * qd[Eigen::Index(j)];  // bound: N
+    w.link_omega[i] = om;
+  }
   for (std::size_t k = 0; k < w.n_frames; ++k) {  // bound: N + 2
     if (!is_finite(w.origin[k]) || !is_finite(w.velocity[k])) return Status::NonFinite;
+  }
+  for (std::size_t i = 0; i + 1 < w.n_frames; ++i) {  // bound: N + 1
+    if (!is_finite(w.link_omega[i])) return Status::NonFinite;
   }
   out = w;
   return Status::Ok;
@@ -151,10 +173,14 @@ Status link_states(const WireModel<S, N>& wire, LinkState<S> (&out)[N + 1], std:
     if (!is_finite(wire.origin[k]) || !is_finite(wire.velocity[k])) return Status::NonFinite;
   }
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1
+    if (!is_finite(wire.link_omega[i])) return Status::NonFinite;
+  }
+  for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1
     out[i].r_a = wire.origin[i];
     out[i].r_b = wire.origin[i + 1];
     out[i].v_a = wire.velocity[i];
     out[i].v_b = wire.velocity[i + 1];
+    out[i].omega = wire.link_omega[i];
   }
   n_links = nl;
   return Status::Ok;

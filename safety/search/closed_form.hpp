@@ -87,7 +87,8 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   limiting = -1;
   // A link at rest stays at rest for every delta (v = delta v_n = 0): it cannot violate eq. (1)
   // and delta cannot change anything about it, so it does not limit delta (even on contact).
-  if (link.v_a.squaredNorm() == S(0) && link.v_b.squaredNorm() == S(0)) {
+  // A thick link spinning about its own segment is not at rest (link_moves, link_state.hpp).
+  if (!link_moves(link, Delta)) {
     delta_lo = delta_hi = S(1);
     return Status::Ok;
   }
@@ -171,8 +172,11 @@ inline ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
                                              const BrakingPolicy<S>& braking) {
   static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
   ClosedFormResult<S> bad;
+  // As delta_search: q within the chain's limits, |qd_n| <= qd_max (the FK domain).
+  Status st = check_joint_limits(chain, q, qd_n);
+  if (st != Status::Ok) { bad.status = st; return bad; }
   WireModel<S, N> wire;
-  Status st = wire_model(chain, q, qd_n, wire);
+  st = wire_model(chain, q, qd_n, wire);
   if (st != Status::Ok) { bad.status = st; return bad; }
   LinkState<S> links[N + 1];
   std::size_t nl = 0;

@@ -5,7 +5,8 @@
 // Returns delta_min: the largest delta VERIFIED collision-free (never Algorithm 2's delta_c, which
 // may collide); delta = 0 (stop) needs no verification. Per link i: delta_i, delta = min_i delta_i.
 // Any invalid input -> status != Ok and delta = 0. WCET bound: max_support_calls(), docs/wcet.md.
-// Input domain (docs/safety-domain.md, capacities.hpp): obstacles (ObstacleSet), frame origins
+// Input domain (docs/safety-domain.md, capacities.hpp): obstacles (ObstacleSet, with its sticky
+// status), q within the chain's limits and |qd_n| <= qd_max (check_joint_limits), frame origins
 // and speeds (wire_in_domain), T_b, T_r, adaptive T_b(1) <= kMaxBrakingTime, clearance <=
 // kMaxClearance; outside -> OutOfRange. A zone outside kMaxZoneExtent counts as a collision.
 #pragma once
@@ -37,7 +38,11 @@ struct SearchConfig {
   bool exact_per_link{true};
   NarrowPhase narrow{NarrowPhase::Gjk};
   // GJK warm start (Analytic): each (link, obstacle) query starts from the axis that certified
-  // the previous one (gjk.hpp). Same answers (a guess only changes the starting simplex).
+  // the previous one (gjk.hpp). Same guarantees, NOT always the same delta: in double it matched
+  // the cold start on every measured scene; in float a near-contact query inside GJK's liveness
+  // band may certify on one start only, and delta then differs by a few bisection cells (10 of
+  // 400 scenes, <= 4 cells; WarmStart.* in tests/search/test_review_regressions.cpp). Each delta
+  // is verified collision-free either way.
   bool warm_start{true};
   // DeltaResult::separation is a certified lower bound of the true distance within
   // separation_precision + 1e-7 (double; float 1e-5) relative of it. Metres, in [0, 1];
@@ -155,7 +160,10 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   if (!is_finite(cfg.separation_precision)) return fail(Status::NonFinite);
   if (!(cfg.separation_precision >= S(0) && cfg.separation_precision <= S(1)))
     return fail(Status::OutOfRange);
-  Status st = set.validate();
+  Status st = set.validate();  // includes the set's sticky status (a refused add, obstacle_set.hpp)
+  if (st != Status::Ok) return fail(st);
+  // q within the chain's limits (and +-kMaxJointAngle), |qd_n| <= qd_max: the FK domain.
+  st = check_joint_limits(chain, q, qd_n);
   if (st != Status::Ok) return fail(st);
   WireModel<S, N> wire;
   st = wire_model(chain, q, qd_n, wire);
@@ -200,8 +208,8 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     beta[i] = S(1);
     hit_of[i] = -1;
     res.per_link_delta[i] = S(1);
-    const bool moving = !(l.v_a.isZero(S(0)) && l.v_b.isZero(S(0)));
-    if (!moving || set.empty()) continue;  // a link at rest cannot violate eq. (1)
+    // A link at rest cannot violate eq. (1); a thick link spinning about its segment moves.
+    if (!link_moves(l, chain.clearance[i]) || set.empty()) continue;
     if (chain.clearance[i] > S(0)) {       // thick link: T_b* = T_b / beta* (eqs. 17-18)
       int argmin = -1;
       const S d_min = segment_obstacle_distance(l, set, argmin, calls);

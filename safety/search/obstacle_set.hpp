@@ -58,82 +58,67 @@ class ObstacleSet {
   // GJK that reports Separated for overlaps up to that depth then still never misses a collision
   // with the uninflated shape. Storage is ~120 kB (double) / ~60 kB (float): give the set static
   // storage on the target, not the stack.
-  explicit ObstacleSet(S touch_tolerance = gjk_touch_tolerance<S>()) : touch_tol_(touch_tolerance) {
+  // A tolerance below gjk_touch_tolerance<S>() (0 included) would let GJK's Separated answers hide
+  // overlaps with the uninflated shape; one above kMaxShapeRadius leaves the domain. Either
+  // poisons the set for its whole life (status() OutOfRange, NonFinite for NaN/Inf; clear() keeps
+  // it), so every search over it answers that status with delta = 0.
+  explicit ObstacleSet(S touch_tolerance = gjk_touch_tolerance<S>())
+      : touch_tol_(touch_tolerance), tol_status_(check_touch_tolerance(touch_tolerance)),
+        status_(tol_status_) {
     // `{}` does not zero Eigen's fixed-size vectors (docs/numerics.md, the WireModel defect):
     // zero the pool so that no byte of the set is ever indeterminate.
     for (std::size_t i = 0; i < kVertexCapacity; ++i) pool_[i] = Vec3<S>::Zero();  // bound: kVertexCapacity
   }
 
+  // Sticky status: Ok, or the first refusal of an add_* (or the touch tolerance's). A set that
+  // refused an add is valid but INCOMPLETE (part of the human is missing), so it is poisoned
+  // until clear(): validate() returns this status and delta_search answers it with delta = 0.
+  // Further adds to a poisoned set are refused with the same status and store nothing.
+  Status status() const { return status_; }
+
   // All add_* take the human margin (>= 0, m) and an optional input index (default: the running
-  // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error the
-  // set is unchanged. Domain (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate,
-  // r + margin <= kMaxShapeRadius, touch tolerance <= kMaxShapeRadius; else OutOfRange.
+  // ordinal of the add call). CapacityExceeded, NonFinite or OutOfRange on bad input; on error
+  // nothing is stored and the set is POISONED (status(), sticky until clear()). Domain
+  // (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate, r + margin <=
+  // kMaxShapeRadius; else OutOfRange.
   Status add_point(const Vec3<S>& p, S margin = S(0), int index = -1) {
-    return add_swept(ObstacleKind::Point, p, p, S(0), margin, index);
+    if (status_ != Status::Ok) return status_;
+    return record(add_swept(ObstacleKind::Point, p, p, S(0), margin, index));
   }
   Status add_sphere(const Vec3<S>& c, S r, S margin = S(0), int index = -1) {
-    return add_swept(ObstacleKind::Sphere, c, c, r, margin, index);
+    if (status_ != Status::Ok) return status_;
+    return record(add_swept(ObstacleKind::Sphere, c, c, r, margin, index));
   }
   Status add_capsule(const Vec3<S>& a, const Vec3<S>& b, S r, S margin = S(0), int index = -1) {
-    return add_swept(ObstacleKind::Capsule, a, b, r, margin, index);
+    if (status_ != Status::Ok) return status_;
+    return record(add_swept(ObstacleKind::Capsule, a, b, r, margin, index));
   }
   Status add_triangle(const Vec3<S>& v0, const Vec3<S>& v1, const Vec3<S>& v2, S margin = S(0),
                       int index = -1) {
-    ObstacleShape<S> s;
-    s.kind = ObstacleKind::Triangle;
-    s.a = v0;
-    s.b = v1;
-    s.c = v2;
-    const Status st = check_common(margin, s);
-    if (st != Status::Ok) return st;
-    if (!is_finite(v0) || !is_finite(v1) || !is_finite(v2)) return Status::NonFinite;
-    if (!in_coordinate_domain(v0) || !in_coordinate_domain(v1) || !in_coordinate_domain(v2))
-      return Status::OutOfRange;
-    const Vec3<S> ctr = (v0 + v1 + v2) / S(3);
-    const S r = std::fmax((v0 - ctr).norm(), std::fmax((v1 - ctr).norm(), (v2 - ctr).norm()));
-    s.bound = {ctr, r + s.inflate};
-    return commit(s, index);
+    if (status_ != Status::Ok) return status_;
+    return record(add_triangle_impl(v0, v1, v2, margin, index));
   }
   // Convex hull of n points (vertices need not all be extreme). InvalidArgument if n == 0 or
   // n > kMaxPolytopeVertices; CapacityExceeded if the pool is full.
   Status add_convex(const Vec3<S>* v, std::size_t n, S margin = S(0), int index = -1) {
-    if (v == nullptr || n == 0 || n > kMaxPolytopeVertices) return Status::InvalidArgument;
-    ObstacleShape<S> s;
-    s.kind = ObstacleKind::Polytope;
-    const Status st = check_common(margin, s);
-    if (st != Status::Ok) return st;
-    if (n > kVertexCapacity - n_vertices_) return Status::CapacityExceeded;
-    Vec3<S> ctr = Vec3<S>::Zero();
-    for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxPolytopeVertices
-      if (!is_finite(v[i])) return Status::NonFinite;
-      if (!in_coordinate_domain(v[i])) return Status::OutOfRange;
-      ctr += v[i];
-    }
-    ctr /= static_cast<S>(n);
-    S r = S(0);
-    for (std::size_t i = 0; i < n; ++i) r = std::fmax(r, (v[i] - ctr).norm());  // bound: idem
-    if (!is_finite(ctr) || !is_finite(r)) return Status::NonFinite;
-    s.first = static_cast<std::uint32_t>(n_vertices_);
-    s.count = static_cast<std::uint32_t>(n);
-    s.c = ctr;
-    s.bound = {ctr, r + s.inflate};
-    for (std::size_t i = 0; i < n; ++i) pool_[n_vertices_ + i] = v[i];  // bound: idem
-    const Status cs = commit(s, index);
-    if (cs == Status::Ok) n_vertices_ += n;
-    return cs;
+    if (status_ != Status::Ok) return status_;
+    return record(add_convex_impl(v, n, margin, index));
   }
   template <std::size_t C>
   Status add_convex(const ConvexPolytope<S, C>& p, S margin = S(0), int index = -1) {
+    if (status_ != Status::Ok) return status_;
     const Status st = p.validate();
-    if (st != Status::Ok) return st;
+    if (st != Status::Ok) return record(st);
     return add_convex(p.v, p.n, margin, index);
   }
 
+  // Empties the set and lifts a refused add's poison (not a bad touch tolerance's).
   void clear() {
     n_ = 0;
     n_vertices_ = 0;
     next_ordinal_ = 0;
     overall_ = BoundingSphere<S>{};
+    status_ = tol_status_;
   }
 
   std::size_t size() const { return n_; }
@@ -180,6 +165,7 @@ class ObstacleSet {
 
   // Structural re-check of the whole set (guards against corrupted storage). O(n + vertices).
   Status validate() const {
+    if (status_ != Status::Ok) return status_;
     if (n_ > kCapacity || n_vertices_ > kVertexCapacity) return Status::CapacityExceeded;
     if (!is_finite(touch_tol_)) return Status::NonFinite;
     for (std::size_t i = 0; i < n_; ++i) {  // bound: kMaxShapes
@@ -208,6 +194,59 @@ class ObstacleSet {
   }
 
  private:
+  Status add_triangle_impl(const Vec3<S>& v0, const Vec3<S>& v1, const Vec3<S>& v2, S margin,
+                           int index) {
+    ObstacleShape<S> s;
+    s.kind = ObstacleKind::Triangle;
+    s.a = v0;
+    s.b = v1;
+    s.c = v2;
+    const Status st = check_common(margin, s);
+    if (st != Status::Ok) return st;
+    if (!is_finite(v0) || !is_finite(v1) || !is_finite(v2)) return Status::NonFinite;
+    if (!in_coordinate_domain(v0) || !in_coordinate_domain(v1) || !in_coordinate_domain(v2))
+      return Status::OutOfRange;
+    const Vec3<S> ctr = (v0 + v1 + v2) / S(3);
+    const S r = std::fmax((v0 - ctr).norm(), std::fmax((v1 - ctr).norm(), (v2 - ctr).norm()));
+    s.bound = {ctr, r + s.inflate};
+    return commit(s, index);
+  }
+  Status add_convex_impl(const Vec3<S>* v, std::size_t n, S margin, int index) {
+    if (v == nullptr || n == 0 || n > kMaxPolytopeVertices) return Status::InvalidArgument;
+    ObstacleShape<S> s;
+    s.kind = ObstacleKind::Polytope;
+    const Status st = check_common(margin, s);
+    if (st != Status::Ok) return st;
+    if (n > kVertexCapacity - n_vertices_) return Status::CapacityExceeded;
+    Vec3<S> ctr = Vec3<S>::Zero();
+    for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxPolytopeVertices
+      if (!is_finite(v[i])) return Status::NonFinite;
+      if (!in_coordinate_domain(v[i])) return Status::OutOfRange;
+      ctr += v[i];
+    }
+    ctr /= static_cast<S>(n);
+    S r = S(0);
+    for (std::size_t i = 0; i < n; ++i) r = std::fmax(r, (v[i] - ctr).norm());  // bound: idem
+    if (!is_finite(ctr) || !is_finite(r)) return Status::NonFinite;
+    s.first = static_cast<std::uint32_t>(n_vertices_);
+    s.count = static_cast<std::uint32_t>(n);
+    s.c = ctr;
+    s.bound = {ctr, r + s.inflate};
+    for (std::size_t i = 0; i < n; ++i) pool_[n_vertices_ + i] = v[i];  // bound: idem
+    const Status cs = commit(s, index);
+    if (cs == Status::Ok) n_vertices_ += n;
+    return cs;
+  }
+  // Keeps the first refusal: the set is poisoned until clear().
+  Status record(Status st) {
+    if (st != Status::Ok && status_ == Status::Ok) status_ = st;
+    return st;
+  }
+  static Status check_touch_tolerance(S t) {
+    if (!is_finite(t)) return Status::NonFinite;
+    return (t >= gjk_touch_tolerance<S>() && t <= S(kMaxShapeRadius)) ? Status::Ok
+                                                                        : Status::OutOfRange;
+  }
   // Largest stored radius/inflation: (r + margin) + touch tolerance, plus rounding slack.
   S radius_cap() const {
     return (S(kMaxShapeRadius) + touch_tol_) * (S(1) + S(4) * eps<S>());
@@ -274,6 +313,8 @@ class ObstacleSet {
   std::size_t n_vertices_{0};
   int next_ordinal_{0};
   S touch_tol_{0};
+  Status tol_status_{Status::Ok};  // the touch tolerance's verdict, fixed at construction
+  Status status_{Status::Ok};      // sticky: first refusal since construction or clear()
   BoundingSphere<S> overall_{};
 };
 

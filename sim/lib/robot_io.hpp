@@ -16,7 +16,7 @@ struct RobotSpec {
 };
 
 // Defaults of an inline chain when its limits are not given (documented in state-format.md).
-inline constexpr double kInlineDefaultQLimit = 1000.0;    // |q| <= this, rad (no joint limit)
+inline constexpr double kInlineDefaultQLimit = kMaxJointAngle;  // rad: the core's FK domain
 inline constexpr double kInlineDefaultQdMax = 1000.0;     // rad/s
 inline constexpr double kInlineDefaultQddMax = 1000.0;    // rad/s^2
 

@@ -13,3 +13,4 @@ dz_add_test(test_safety_property_experiments test_safety_property_experiments.cp
 dz_add_test(test_delta_search_swept test_delta_search_swept.cpp)
 dz_add_test(test_domain_limits test_domain_limits.cpp)
 dz_add_test(test_closed_form_domain test_closed_form_domain.cpp)
+dz_add_test(test_review_regressions test_review_regressions.cpp)

@@ -199,15 +199,26 @@ TEST(DeltaSearch, InvalidInputsGiveErrorAndZero) {
   c = cfg;
   c.method = static_cast<ZoneMethod>(9);
   expect_fail(delta_search(s.chain, s.q, s.qd, *set, c));
-  // Invalid obstacles are rejected at insertion and leave the set unchanged.
-  EXPECT_EQ(set->add_point({nan, 0, 0}), Status::NonFinite);
-  EXPECT_EQ(set->add_sphere({0, 0, 0}, -1), Status::OutOfRange);
-  EXPECT_EQ(set->add_sphere({0, 0, 0}, 1, -0.1), Status::OutOfRange);
-  EXPECT_EQ(set->add_capsule({0, 0, 0}, {inf, 0, 0}, 0.1), Status::NonFinite);
-  EXPECT_EQ(set->add_triangle({0, 0, 0}, {1, 0, 0}, {0, nan, 0}), Status::NonFinite);
-  EXPECT_EQ(set->add_convex(nullptr, 3), Status::InvalidArgument);
+  // Invalid obstacles are rejected at insertion, store nothing and poison the set (sticky
+  // status): a search over it answers that status with delta = 0 until clear().
+  auto refused = [&](Status got, Status want) {
+    EXPECT_EQ(got, want);
+    EXPECT_EQ(set->size(), 1u);
+    EXPECT_EQ(set->validate(), want);
+    const DeltaResult<D> r = delta_search(s.chain, s.q, s.qd, *set, cfg);
+    EXPECT_EQ(r.status, want);
+    EXPECT_EQ(r.delta, 0.0);
+    set->clear();
+    EXPECT_EQ(set->add_point({5, 5, 5}), Status::Ok);
+  };
+  refused(set->add_point({nan, 0, 0}), Status::NonFinite);
+  refused(set->add_sphere({0, 0, 0}, -1), Status::OutOfRange);
+  refused(set->add_sphere({0, 0, 0}, 1, -0.1), Status::OutOfRange);
+  refused(set->add_capsule({0, 0, 0}, {inf, 0, 0}, 0.1), Status::NonFinite);
+  refused(set->add_triangle({0, 0, 0}, {1, 0, 0}, {0, nan, 0}), Status::NonFinite);
+  refused(set->add_convex(nullptr, 3), Status::InvalidArgument);
   Vec3<D> none[1] = {Vec3<D>::Zero()};
-  EXPECT_EQ(set->add_convex(none, 0), Status::InvalidArgument);
+  refused(set->add_convex(none, 0), Status::InvalidArgument);
   EXPECT_EQ(set->size(), 1u);
   EXPECT_EQ(set->validate(), Status::Ok);
 }
@@ -218,6 +229,7 @@ TEST(ObstacleSet, CapacityOverflow) {
   EXPECT_EQ(set->add_point({0, 0, 0}), Status::CapacityExceeded);
   EXPECT_EQ(set->add_sphere({0, 0, 0}, 1), Status::CapacityExceeded);
   EXPECT_EQ(set->size(), kMaxShapes);
+  EXPECT_EQ(set->status(), Status::CapacityExceeded);
   set->clear();
   static Vec3<D> v[kMaxPolytopeVertices];
   for (std::size_t i = 0; i < kMaxPolytopeVertices; ++i) v[i] = Vec3<D>(std::cos(D(i)), std::sin(D(i)), D(i % 7));
@@ -226,6 +238,7 @@ TEST(ObstacleSet, CapacityOverflow) {
   while ((st = set->add_convex(v, kMaxPolytopeVertices)) == Status::Ok) ++added;
   EXPECT_EQ(st, Status::CapacityExceeded);
   EXPECT_EQ(added, kMaxObstacleVertices / kMaxPolytopeVertices);
+  set->clear();  // the refusal poisoned the set
   static Vec3<D> big[kMaxPolytopeVertices + 1];
   EXPECT_EQ(set->add_convex(big, kMaxPolytopeVertices + 1), Status::InvalidArgument);
 }

@@ -144,7 +144,7 @@ TEST(DeltaSearchWcet, RandomScenesNeverExceedTheBound) {
     q.setZero();
     qd.setZero();
     for (int j = 0; j < 6; ++j) {
-      q[j] = 1.5 * u(rng);
+      q[j] = std::clamp(1.5 * u(rng), chain.q_min[j], chain.q_max[j]);  // inside the limits
       qd[j] = u(rng) * chain.qd_max[j];
     }
     auto set = std::make_unique<ObstacleSet<D>>(gjk_touch_tolerance<D>());

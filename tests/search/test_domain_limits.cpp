@@ -240,9 +240,12 @@ TEST(DomainLimits, HugeBrakingTimeIsRejected) {
 TEST(DomainLimits, HugeFloatSphereIsRejectedAndBroadPhaseNeverPrunesOnOverflow) {
   ObstacleSet<float> set;
   EXPECT_EQ(set.add_sphere(Vec3<float>(1e30f, 0, 0), 1e30f), Status::OutOfRange);
+  set.clear();  // a refusal poisons the set until clear()
   EXPECT_EQ(set.add_sphere(Vec3<float>(1e30f, 0, 0), 1.0f), Status::OutOfRange);
+  set.clear();
   EXPECT_EQ(set.add_sphere(Vec3<float>(1, 0, 0), 1e30f), Status::OutOfRange);
   EXPECT_EQ(set.size(), 0u);
+  set.clear();
   // The largest sphere in the domain that contains the whole robot: delta = 0.
   Case<float> cs;
   ASSERT_EQ(set.add_sphere(Vec3<float>(0, 0, 1), 1.9f, 0.1f), Status::Ok);
@@ -333,6 +336,13 @@ TYPED_TEST(DomainEdges, AtLimitAcceptedJustBeyondRejected) {
   const S Rm = S(kMaxShapeRadius), Rp = std::nextafter(Rm, inf);
   {
     ObstacleSet<S> set;
+    // A refusal poisons the set (sticky status) until clear(): check it, then lift it.
+    auto refused = [&set](Status st) {
+      EXPECT_EQ(st, Status::OutOfRange);
+      EXPECT_EQ(set.status(), Status::OutOfRange);
+      EXPECT_EQ(set.validate(), Status::OutOfRange);
+      set.clear();
+    };
     for (int k = 0; k < 3; ++k) {
       Vec3<S> p = Vec3<S>::Zero();
       p[k] = X;
@@ -340,24 +350,24 @@ TYPED_TEST(DomainEdges, AtLimitAcceptedJustBeyondRejected) {
       p[k] = -X;
       EXPECT_EQ(set.add_point(p), Status::Ok);
       p[k] = Xp;
-      EXPECT_EQ(set.add_point(p), Status::OutOfRange);
+      refused(set.add_point(p));
       p[k] = -Xp;
-      EXPECT_EQ(set.add_point(p), Status::OutOfRange);
+      refused(set.add_point(p));
     }
     const Vec3<S> o = Vec3<S>::Zero(), e(X, -X, X), f(Xp, 0, 0);
     EXPECT_EQ(set.add_sphere(e, Rm), Status::Ok);
-    EXPECT_EQ(set.add_sphere(o, Rp), Status::OutOfRange);
+    refused(set.add_sphere(o, Rp));
     EXPECT_EQ(set.add_sphere(o, S(0), Rm), Status::Ok);
-    EXPECT_EQ(set.add_sphere(o, S(0), Rp), Status::OutOfRange);
+    refused(set.add_sphere(o, S(0), Rp));
     EXPECT_EQ(set.add_sphere(o, S(1), S(1)), Status::Ok);
-    EXPECT_EQ(set.add_sphere(o, S(1.5), S(1)), Status::OutOfRange);
+    refused(set.add_sphere(o, S(1.5), S(1)));
     EXPECT_EQ(set.add_capsule(o, e, Rm), Status::Ok);
-    EXPECT_EQ(set.add_capsule(o, f, S(0)), Status::OutOfRange);
+    refused(set.add_capsule(o, f, S(0)));
     EXPECT_EQ(set.add_triangle(o, e, -e), Status::Ok);
-    EXPECT_EQ(set.add_triangle(o, e, f), Status::OutOfRange);
+    refused(set.add_triangle(o, e, f));
     const Vec3<S> v_ok[2] = {o, e}, v_bad[2] = {o, f};
     EXPECT_EQ(set.add_convex(v_ok, 2), Status::Ok);
-    EXPECT_EQ(set.add_convex(v_bad, 2), Status::OutOfRange);
+    refused(set.add_convex(v_bad, 2));
     EXPECT_EQ(set.validate(), Status::Ok);
     ObstacleSet<S> tol_ok(Rm), tol_bad(Rp);
     EXPECT_EQ(tol_ok.add_point(o), Status::Ok);
@@ -397,12 +407,12 @@ TYPED_TEST(DomainEdges, AtLimitAcceptedJustBeyondRejected) {
     EXPECT_EQ(status(c), Status::Ok);
     c.cfg.braking.Tr = Tp;
     EXPECT_EQ(status(c), Status::OutOfRange);
-    // T_b(1) = Tr + max |qd_i| / qdd_i = 0 + 5 / 0.5 = 10 exactly.
-    c.cfg.braking.Tr = S(0);
-    c.cfg.braking.qdd_max[0] = S(0.5);
-    c.qd[0] = S(5);
+    // T_b(1) = Tr + max |qd_i| / qdd_i = 2 + 2 / 0.25 = 10 exactly (|qd_0| <= qd_max = 2.443).
+    c.cfg.braking.Tr = S(2);
+    c.cfg.braking.qdd_max[0] = S(0.25);
+    c.qd[0] = S(2);
     EXPECT_EQ(status(c), Status::Ok);
-    c.qd[0] = std::nextafter(S(5), inf);
+    c.qd[0] = std::nextafter(S(2), inf);
     EXPECT_EQ(status(c), Status::OutOfRange);
   }
   {
@@ -414,7 +424,9 @@ TYPED_TEST(DomainEdges, AtLimitAcceptedJustBeyondRejected) {
   }
   {
     Case<S> c = cs;
-    c.qd[0] = S(1e3);  // the tip moves at > 1 km/s
+    c.chain.qd_max[0] = S(1e4);  // a joint limit that admits it: wire_in_domain must refuse
+    c.qd[0] = S(1e3);            // the tip moves at > 1 km/s
+    EXPECT_EQ(check_joint_limits(c.chain, c.q, c.qd), Status::Ok);
     EXPECT_EQ(status(c), Status::OutOfRange);
   }
 }
