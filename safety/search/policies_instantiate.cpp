@@ -1,9 +1,11 @@
-// Explicit float/double instantiations of the braking, clearance, margin and closed-form
-// templates, compiled with the safety flags so that both scalars are proven warning-free.
+// Explicit float/double instantiations of the braking, clearance, margin, parameter-set and
+// closed-form templates, compiled with the safety flags so that both scalars are proven
+// warning-free.
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
 #include "safety/search/closed_form.hpp"
 #include "safety/search/margins.hpp"
+#include "safety/search/safety_params.hpp"
 
 namespace dz {
 
@@ -15,16 +17,27 @@ namespace dz {
   template Status make_braking_law<S, int(kMaxJoints)>(                                         \
       const BrakingPolicy<S>&, const Eigen::Matrix<S, int(kMaxJoints), 1>&, std::size_t,        \
       BrakingLaw<S>&);                                                                          \
-  template Status braking_time<S>(const BrakingPolicy<S>&, const S*, std::size_t, S&);          \
-  template Status braking_time<S, int(kMaxJoints)>(                                             \
+  template Status zone_time<S>(const BrakingPolicy<S>&, const S*, std::size_t, S&);             \
+  template Status zone_time<S, int(kMaxJoints)>(                                                \
       const BrakingPolicy<S>&, const Eigen::Matrix<S, int(kMaxJoints), 1>&, std::size_t, S&);   \
+  template Status stopping_time<S>(const BrakingPolicy<S>&, const S*, std::size_t, S&);         \
   template Status zone_scale<S>(const BrakingPolicy<S>&, S, const S*, std::size_t, S&);         \
   template Status braking_time_estimate<S>(S, S, S, S&);                                        \
   template Status beta_star<S>(S, S, S&);                                                       \
   template struct ApparentBraking<S>;                                                           \
   template Status apparent_braking_time<S>(S, S, ApparentBraking<S>&);                          \
   template bool condition_15_holds<S>(const Vec3<S>&, const Vec3<S>&, S, S);                    \
-  template Status human_margin<S>(MarginPolicy, S, S, S, S, S, S&);                             \
+  template struct MarginParams<S>;                                                              \
+  template Status human_margin<S>(const MarginParams<S>&, S, S, S, S, S, S&);                   \
+  template struct SafetyParamsSpec<S>;                                                          \
+  template class SafetyParams<S>;                                                               \
+  template Status make_safety_params<S>(const SafetyParamsSpec<S>&, SafetyParams<S>&);          \
+  template Status make_paper_reproduction_params<S>(const SafetyParamsSpec<S>&,                 \
+                                                    SafetyParams<S>&);                          \
+  template Status human_margin<S>(const SafetyParams<S>&, S, const S*, std::size_t, S, S&);     \
+  template Status human_margin<S, int(kMaxJoints)>(const SafetyParams<S>&, S,                   \
+                                                   const Eigen::Matrix<S, int(kMaxJoints), 1>&, \
+                                                   std::size_t, S, S&);                         \
   template struct Quadratic<S>;                                                                 \
   template Status point_product_bound<S>(const LinkState<S>&, const Vec3<S>&, S&);              \
   template Status sphere_product_bound<S>(const LinkState<S>&, const Sphere<S>&, S&, S&);       \

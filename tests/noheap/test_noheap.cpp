@@ -121,7 +121,7 @@ std::size_t exercise_everything(std::uint32_t& checksum) {
   ok += make_braking_law(adaptive, qd.data(), 6, law) == Status::Ok;
   S beta = S(0), margin = S(0);
   ok += beta_star(S(0.05), S(0.4), beta) == Status::Ok;
-  ok += human_margin(MarginPolicy::Iso13855, S(0.03), S(0.002), S(0.05), Tb, S(0.8), margin) ==
+  ok += human_margin(MarginParams<S>{}, S(0.03), S(0.002), S(0.05), Tb, S(0.8), margin) ==
         Status::Ok;
   sink = sink + beta + margin;
 

@@ -1,4 +1,5 @@
 dz_add_test(test_policies test_policies.cpp)
+dz_add_test(test_safety_params test_safety_params.cpp)
 dz_add_test(test_closed_form test_closed_form.cpp)
 dz_add_test(test_delta_search test_delta_search.cpp)
 dz_add_test(test_delta_search_methods test_delta_search_methods.cpp)

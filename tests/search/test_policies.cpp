@@ -1,4 +1,5 @@
-// Unit tests of braking.hpp (eqs. 5, 14), clearance.hpp (eqs. 15-18) and margins.hpp.
+// Unit tests of braking.hpp (eqs. 5, 14) and clearance.hpp (eqs. 15-18). The reaction time, the
+// parameter set and the margins: test_safety_params.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +8,6 @@
 
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
-#include "safety/search/margins.hpp"
 #include "tests/search/draw3.hpp"
 
 namespace dz {
@@ -27,12 +27,12 @@ BrakingPolicy<double> comau_adaptive(double Tr) {
 }
 
 TEST(Braking, ConstantReturnsTb) {
-  BrakingPolicy<double> p;  // default: Constant, Tb = 0.2823 (paper)
+  BrakingPolicy<double> p;  // default: Constant, Tb = 0.2823 (paper), Tr = 0
   double Tb = 0;
-  ASSERT_EQ(braking_time(p, static_cast<const double*>(nullptr), 0, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, static_cast<const double*>(nullptr), 0, Tb), Status::Ok);
   EXPECT_DOUBLE_EQ(Tb, 0.2823);
   const double qd[3] = {1, -2, 3};
-  ASSERT_EQ(braking_time(p, qd, 3, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, qd, 3, Tb), Status::Ok);
   EXPECT_DOUBLE_EQ(Tb, 0.2823);
   EXPECT_EQ(BrakingPolicy<double>::Mode::Constant, p.mode);
 }
@@ -41,17 +41,17 @@ TEST(Braking, AdaptiveIsEq14PlusReactionTime) {
   const BrakingPolicy<double> p = comau_adaptive(0.05);
   const double qd[6] = {1.3, -1.7, 0.5, 3.0, 0.0, -4.2};
   double Tb = 0;
-  ASSERT_EQ(braking_time(p, qd, 6, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, qd, 6, Tb), Status::Ok);
   // max(1.3/6.5, 1.7/8.5, 0.5/10, 3/15, 0, 4.2/20) = 0.21
   EXPECT_NEAR(Tb, 0.05 + 0.21, 1e-15);
   // Never 0: at rest the reaction time remains.
   const double zero[6] = {0, 0, 0, 0, 0, 0};
-  ASSERT_EQ(braking_time(p, zero, 6, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, zero, 6, Tb), Status::Ok);
   EXPECT_DOUBLE_EQ(Tb, 0.05);
   // Eigen overload.
   Eigen::Matrix<double, 7, 1> v = Eigen::Matrix<double, 7, 1>::Zero();
   v[3] = -30.0;
-  ASSERT_EQ(braking_time(p, v, 6, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, v, 6, Tb), Status::Ok);
   EXPECT_DOUBLE_EQ(Tb, 0.05 + 2.0);
 }
 
@@ -59,48 +59,38 @@ TEST(Braking, RejectsBadInputs) {
   BrakingPolicy<double> p = comau_adaptive(0.05);
   double Tb = -1;
   const double qd[6] = {1, 1, 1, 1, 1, kNaN};
-  EXPECT_EQ(braking_time(p, qd, 6, Tb), Status::NonFinite);
+  EXPECT_EQ(zone_time(p, qd, 6, Tb), Status::NonFinite);
   EXPECT_DOUBLE_EQ(Tb, -1);  // untouched on error
   const double ok[7] = {1, 1, 1, 1, 1, 1, 1};
-  EXPECT_EQ(braking_time(p, ok, 7, Tb), Status::InvalidArgument);  // more joints than bounds
-  EXPECT_EQ(braking_time(p, ok, 0, Tb), Status::InvalidArgument);
-  EXPECT_EQ(braking_time(p, static_cast<const double*>(nullptr), 6, Tb), Status::InvalidArgument);
+  EXPECT_EQ(zone_time(p, ok, 7, Tb), Status::InvalidArgument);  // more joints than bounds
+  EXPECT_EQ(zone_time(p, ok, 0, Tb), Status::InvalidArgument);
+  EXPECT_EQ(zone_time(p, static_cast<const double*>(nullptr), 6, Tb), Status::InvalidArgument);
   p.qdd_max[2] = 0.0;
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::OutOfRange);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::OutOfRange);
   p.qdd_max[2] = -3.0;
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::OutOfRange);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::OutOfRange);
   p.qdd_max[2] = kNaN;
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::NonFinite);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::NonFinite);
   p = comau_adaptive(-0.01);
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::OutOfRange);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::OutOfRange);
   p = comau_adaptive(kNaN);
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::NonFinite);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::NonFinite);
   p = comau_adaptive(0.0);
   p.n_joints = 0;
-  EXPECT_EQ(braking_time(p, ok, 6, Tb), Status::InvalidArgument);
+  EXPECT_EQ(zone_time(p, ok, 6, Tb), Status::InvalidArgument);
   BrakingPolicy<double> c;
   c.Tb = -0.1;
-  EXPECT_EQ(braking_time(c, ok, 6, Tb), Status::OutOfRange);
+  EXPECT_EQ(zone_time(c, ok, 6, Tb), Status::OutOfRange);
   c.Tb = 0.0;  // a zero braking time would disable the safety function
-  EXPECT_EQ(braking_time(c, ok, 6, Tb), Status::OutOfRange);
+  EXPECT_EQ(zone_time(c, ok, 6, Tb), Status::OutOfRange);
   c.Tb = kInf;
-  EXPECT_EQ(braking_time(c, ok, 6, Tb), Status::NonFinite);
+  EXPECT_EQ(zone_time(c, ok, 6, Tb), Status::NonFinite);
   c.Tb = 0.3;
-  EXPECT_EQ(braking_time(c, qd, 6, Tb), Status::NonFinite);  // NaN qd even in Constant mode
+  EXPECT_EQ(zone_time(c, qd, 6, Tb), Status::NonFinite);  // NaN qd even in Constant mode
   const double huge[6] = {1e308, 0, 0, 0, 0, 0};
   BrakingPolicy<double> a = comau_adaptive(0.0);
   a.qdd_max[0] = 1e-300;
-  EXPECT_EQ(braking_time(a, huge, 6, Tb), Status::NonFinite);  // overflow
-}
-
-TEST(Braking, StrictValidationNeedsReactionTime) {
-  EXPECT_EQ(comau_adaptive(0.0).validate(), Status::Ok);          // paper's eq. 14 (simulator)
-  EXPECT_EQ(comau_adaptive(0.0).validate_strict(), Status::OutOfRange);  // firmware
-  EXPECT_EQ(comau_adaptive(0.02).validate_strict(), Status::Ok);
-  BrakingPolicy<double> c;
-  EXPECT_EQ(c.validate_strict(), Status::Ok);
-  c.Tb = kNaN;
-  EXPECT_EQ(c.validate_strict(), Status::NonFinite);
+  EXPECT_EQ(zone_time(a, huge, 6, Tb), Status::NonFinite);  // overflow
 }
 
 TEST(Braking, ZoneScaleIsHalfDeltaTbAndMonotone) {
@@ -117,7 +107,7 @@ TEST(Braking, ZoneScaleIsHalfDeltaTbAndMonotone) {
       const double delta = k / 100.0;
       double sc = 0;
       ASSERT_EQ(zone_scale(p, delta, qd, 6, sc), Status::Ok);
-      EXPECT_NEAR(sc, 0.5 * delta * (p.Tr + delta * m), 1e-14);  // T_b(delta qd_n) = Tr + delta m
+      EXPECT_NEAR(sc, 0.5 * delta * (p.Tr + delta * m), 1e-14);  // T(delta) = Tr + delta m
       EXPECT_GE(sc, prev);                                         // monotone in delta
       if (p.Tr > 0 && k > 0) {
         EXPECT_GT(sc, prev);  // strictly if Tr > 0
@@ -184,7 +174,7 @@ TEST(Braking, FloatMatchesDouble) {
   p.qdd_max[1] = 8.5f;
   const float qd[2] = {1.3f, -3.4f};
   float Tb = 0;
-  ASSERT_EQ(braking_time(p, qd, 2, Tb), Status::Ok);
+  ASSERT_EQ(zone_time(p, qd, 2, Tb), Status::Ok);
   EXPECT_NEAR(Tb, 0.05f + 0.4f, 1e-6f);
 }
 
@@ -250,59 +240,6 @@ TEST(Clearance, Eq18ImpliesEq15) {
   EXPECT_GT(holds18, 50000);  // the test is not vacuous
   EXPECT_GT(not18, 10000);
   EXPECT_EQ(holds18_not15, 0);
-}
-
-TEST(Margins, PaperPolicy) {
-  double m = -1;
-  ASSERT_EQ(human_margin(MarginPolicy::Paper, 1.0 / 30.0, 0.002, 0.1, 0.28, 3.0, m), Status::Ok);
-  EXPECT_NEAR(m, 1.6 * (1.0 / 30.0 + 0.002), 1e-15);
-  EXPECT_EQ(kSimulatorMarginPolicy, MarginPolicy::Paper);
-  EXPECT_EQ(kFirmwareMarginPolicy, MarginPolicy::Iso13855);
-}
-
-TEST(Margins, Iso13855SpeedsAndConservativeBoundary) {
-  double m = -1;
-  const double age = 0.03, Tr = 0.02, Tb = 0.25;
-  const double t = age + Tr + Tb;  // 0.3 s: walking margin 0.48 m, arm margin 0.6 m
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, 2.0, m), Status::Ok);
-  EXPECT_NEAR(m, 1.6 * t, 1e-15);
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, 0.4, m), Status::Ok);
-  EXPECT_NEAR(m, 2.0 * t, 1e-15);
-  // separation 0.98: 0.98 - 0.48 = 0.50 <= 0.5 -> 2.0 m/s (conservative boundary).
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, 0.98, m), Status::Ok);
-  EXPECT_NEAR(m, 2.0 * t, 1e-15);
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, 0.99, m), Status::Ok);
-  EXPECT_NEAR(m, 1.6 * t, 1e-15);
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, kInf, m), Status::Ok);
-  EXPECT_NEAR(m, 1.6 * t, 1e-15);
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, -0.1, m), Status::Ok);
-  EXPECT_NEAR(m, 2.0 * t, 1e-15);
-  // The iso margin always dominates the paper's margin for the same age.
-  double mp = 0;
-  ASSERT_EQ(human_margin(MarginPolicy::Paper, age, 0.002, Tr, Tb, 2.0, mp), Status::Ok);
-  ASSERT_EQ(human_margin(MarginPolicy::Iso13855, age, 0.002, Tr, Tb, 2.0, m), Status::Ok);
-  EXPECT_GT(m, mp);
-}
-
-TEST(Margins, RejectsBadInputs) {
-  double m = -7;
-  for (MarginPolicy p : {MarginPolicy::Paper, MarginPolicy::Iso13855}) {
-    EXPECT_EQ(human_margin(p, -0.001, 0.002, 0.0, 0.2, 1.0, m), Status::OutOfRange);
-    EXPECT_EQ(human_margin(p, kNaN, 0.002, 0.0, 0.2, 1.0, m), Status::NonFinite);
-    EXPECT_EQ(human_margin(p, kInf, 0.002, 0.0, 0.2, 1.0, m), Status::NonFinite);
-    EXPECT_EQ(human_margin(p, 0.01, -0.002, 0.0, 0.2, 1.0, m), Status::OutOfRange);
-    EXPECT_EQ(human_margin(p, 0.01, 0.002, -1.0, 0.2, 1.0, m), Status::OutOfRange);
-    EXPECT_EQ(human_margin(p, 0.01, 0.002, 0.0, -0.2, 1.0, m), Status::OutOfRange);
-    EXPECT_EQ(human_margin(p, 0.01, 0.002, 0.0, kNaN, 1.0, m), Status::NonFinite);
-    EXPECT_EQ(human_margin(p, 0.01, 0.002, 0.0, 0.2, kNaN, m), Status::NonFinite);
-    EXPECT_EQ(human_margin(p, 0.01, 0.002, 0.0, 0.2, -kInf, m), Status::NonFinite);
-  }
-  EXPECT_EQ(human_margin(static_cast<MarginPolicy>(9), 0.01, 0.002, 0.0, 0.2, 1.0, m),
-            Status::OutOfRange);
-  EXPECT_DOUBLE_EQ(m, -7);
-  float mf = 0;
-  ASSERT_EQ(human_margin(MarginPolicy::Paper, 0.0f, 0.002f, 0.0f, 0.2f, 1.0f, mf), Status::Ok);
-  EXPECT_NEAR(mf, 0.0032f, 1e-7f);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The paper's three experiments (Section V.B) as deterministic tests: the Comau follows a
 // trapezoidal joint path (5 s, 1 s accel/decel) in scaled time, tau_{k+1} = tau_k + delta dt
 // (Section V.A), against a single capsule human inflated by the paper's margin
-// v_H (age + control period) (margins.hpp, Paper policy, 30 Hz perception).
+// v_H (age + control period) (margins.hpp, PaperReproduction policy, 30 Hz perception).
 //   1: human far          -> delta = 1 throughout, separation > 0.
 //   2: human near         -> 0 < delta < 1 for a while, the zone then touches the human
 //                            (separation ~ 0), never a stop, delta returns to 1.
@@ -51,8 +51,8 @@ Trace run(F human_x, double t_end) {
   const double a0[6] = {-1.0, 0.3, -0.4, 0, 0.6, 0}, a1[6] = {1.0, 0.3, -0.4, 0, 0.6, 0};
   for (int i = 0; i < 6; ++i) { q0[i] = a0[i]; q1[i] = a1[i]; }
   double margin = 0;
-  EXPECT_EQ(human_margin(kSimulatorMarginPolicy, 1.0 / 30.0, MarginConstants<double>::kControlPeriod,
-                         0.0, 0.0, 1.0, margin),
+  EXPECT_EQ(human_margin(paper_margin_params<double>(), 1.0 / 30.0,
+                         MarginConstants<double>::kControlPeriod, 0.0, 0.0, 1.0, margin),
             Status::Ok);
   SearchConfig<double> cfg;
   cfg.method = ZoneMethod::Analytic;
