@@ -14,6 +14,7 @@
 #include "safety/search/closed_form.hpp"
 #include "safety/search/delta_search.hpp"
 #include "safety/search/obstacle_set.hpp"
+#include "safety/search/safety_params.hpp"
 #include "sim/lib/libccd_check.hpp"
 
 namespace dz::sim {
@@ -49,12 +50,12 @@ std::int64_t median(std::vector<std::int64_t> v) {
 template <class S>
 BrakingPolicy<S> braking_policy(const ScenarioSpec& s) {
   BrakingPolicy<S> b;
+  b.Tr = narrow<S>(s.braking.Tr, "braking.Tr");
   if (s.braking.mode == BrakingSpec::Mode::Constant) {
     b.mode = BrakingPolicy<S>::Constant;
     b.Tb = narrow<S>(s.braking.Tb, "braking.Tb");
   } else {
     b.mode = BrakingPolicy<S>::Adaptive;
-    b.Tr = narrow<S>(s.braking.Tr, "braking.Tr");
     b.n_joints = s.braking.qdd_max.size();
     for (std::size_t i = 0; i < b.n_joints && i < kMaxJoints; ++i)
       b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i], index("braking.qdd_max", i));
@@ -62,8 +63,41 @@ BrakingPolicy<S> braking_policy(const ScenarioSpec& s) {
   return b;
 }
 
+// The parameter set through the core's constructor (strict, or the named reproduction hatch),
+// and the human margin it gives at qd_nominal (0 without a "margin" object). The separation is
+// not measured here, so the margin uses K = 2.0 m/s (separation treated as <= 0.5 m).
 template <class S>
-void fill_obstacles(const ScenarioSpec& s, ObstacleSet<S>& set) {
+struct CheckParams {
+  Status status{Status::InvalidArgument};
+  SafetyParams<S> params;
+  S margin{0};
+};
+
+template <class S>
+CheckParams<S> check_params(const ScenarioSpec& s, const JointVector<S, kMaxJoints>& qd) {
+  SafetyParamsSpec<S> spec;
+  spec.braking = braking_policy<S>(s);
+  spec.control_period = narrow<S>(s.control_period, "control_period");
+  if (s.margin.present) {
+    spec.margin.policy = s.margin.policy == MarginSpec::Policy::IsoTs15066
+                             ? MarginPolicy::IsoTs15066
+                             : MarginPolicy::PaperReproduction;
+    spec.margin.C = narrow<S>(s.margin.C, "margin.C");
+    spec.margin.Z_d = narrow<S>(s.margin.Z_d, "margin.Z_d");
+    spec.margin.Z_r = narrow<S>(s.margin.Z_r, "margin.Z_r");
+  }
+  CheckParams<S> out;
+  out.status = s.parameters == ParametersProfile::Strict
+                   ? make_safety_params(spec, out.params)
+                   : make_paper_reproduction_params(spec, out.params);
+  if (out.status == Status::Ok && s.margin.present)
+    out.status = human_margin(out.params, narrow<S>(s.margin.age, "margin.age"), qd,
+                              s.robot.chain.n_joints, S(0), out.margin);
+  return out;
+}
+
+template <class S>
+void fill_obstacles(const ScenarioSpec& s, S margin, ObstacleSet<S>& set) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const ObstacleSpec& o = s.obstacles[i];
     const std::string path = index("obstacles", i);
@@ -71,18 +105,19 @@ void fill_obstacles(const ScenarioSpec& s, ObstacleSet<S>& set) {
     Status st = Status::Ok;
     switch (o.type) {
       case ObstacleSpec::Type::Point:
-        st = set.add_point(vec<S>(o.p, path), S(0), idx);
+        st = set.add_point(vec<S>(o.p, path), margin, idx);
         break;
       case ObstacleSpec::Type::Sphere:
-        st = set.add_sphere(vec<S>(o.p, path), narrow<S>(o.r, path), S(0), idx);
+        st = set.add_sphere(vec<S>(o.p, path), narrow<S>(o.r, path), margin, idx);
         break;
       case ObstacleSpec::Type::Capsule:
-        st = set.add_capsule(vec<S>(o.p, path), vec<S>(o.b, path), narrow<S>(o.r, path), S(0), idx);
+        st = set.add_capsule(vec<S>(o.p, path), vec<S>(o.b, path), narrow<S>(o.r, path), margin,
+                            idx);
         break;
       case ObstacleSpec::Type::Convex: {
         std::vector<Vec3<S>> v;
         for (const auto& p : o.vertices) v.push_back(vec<S>(p, path));
-        st = set.add_convex(v.data(), v.size(), S(0), idx);
+        st = set.add_convex(v.data(), v.size(), margin, idx);
         break;
       }
     }
@@ -113,6 +148,14 @@ Json result_json(const ScenarioSpec& s, Status status, S delta, const S* per_lin
   out["separation"] = ok ? separation : Json(0.0);
   out["compute_ns"] = ns;
   out["repeat"] = s.repeat;
+  out["parameters"] = s.parameters == ParametersProfile::Strict ? "strict" : "paper_reproduction";
+  return out;
+}
+
+template <class S>
+Json params_failure(const ScenarioSpec& s, Status st) {
+  Json out = result_json<S>(s, st, S(0), nullptr, 0, -1, -1, 0, 0, Json(0.0), 0);
+  out["margin"] = 0.0;
   return out;
 }
 
@@ -121,11 +164,13 @@ Json run_search_method(const ScenarioSpec& s) {
   const DhChain<S, kMaxJoints> chain = cast_chain<S>(s.robot.chain);
   const JointVector<S, kMaxJoints> q = to_joint_vector<S>(s.q);
   const JointVector<S, kMaxJoints> qd = to_joint_vector<S>(s.qd_nominal);
+  const CheckParams<S> params = check_params<S>(s, qd);
+  if (params.status != Status::Ok) return params_failure<S>(s, params.status);
   auto set = std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>());
-  fill_obstacles(s, *set);
+  fill_obstacles(s, params.margin, *set);
   SearchConfig<S> cfg;
   cfg.tolerance = narrow<S>(s.tolerance, "tolerance");
-  cfg.braking = braking_policy<S>(s);
+  cfg.braking = params.params.braking();
   cfg.method = s.method == CheckMethod::Sampled ? ZoneMethod::Sampled
                : s.method == CheckMethod::Exact ? ZoneMethod::Exact
                                                 : ZoneMethod::Analytic;
@@ -144,9 +189,11 @@ Json run_search_method(const ScenarioSpec& s) {
   }
   std::uint32_t calls = r.support_calls;
   if (ccd) calls += ccd->support_calls();  // libccd's support callbacks of the last run
-  return result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
-                        r.limiting_obstacle, r.iterations, calls, number(r.separation),
-                        median(ns));
+  Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
+                            r.limiting_obstacle, r.iterations, calls, number(r.separation),
+                            median(ns));
+  out["margin"] = number(params.margin);
+  return out;
 }
 
 template <class S>
@@ -154,19 +201,25 @@ Json run_closed_form(const ScenarioSpec& s) {
   const DhChain<S, kMaxJoints> chain = cast_chain<S>(s.robot.chain);
   const JointVector<S, kMaxJoints> q = to_joint_vector<S>(s.q);
   const JointVector<S, kMaxJoints> qd = to_joint_vector<S>(s.qd_nominal);
+  const CheckParams<S> params = check_params<S>(s, qd);
+  if (params.status != Status::Ok) return params_failure<S>(s, params.status);
   std::vector<Vec3<S>> points;
   std::vector<Sphere<S>> spheres;
   std::vector<int> input_index;  // closed-form index (points first, then spheres) -> input index
+  // With a margin every point becomes a sphere of that radius, so all obstacles are spheres.
+  const bool inflate = params.margin > S(0);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Point) {
-      points.push_back(vec<S>(s.obstacles[i].p, index("obstacles", i)));
+      const Vec3<S> p = vec<S>(s.obstacles[i].p, index("obstacles", i));
+      if (inflate) spheres.push_back(Sphere<S>{p, params.margin});
+      else points.push_back(p);
       input_index.push_back(static_cast<int>(i));
     }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Sphere) {
       Sphere<S> sp;
       sp.c = vec<S>(s.obstacles[i].p, index("obstacles", i));
-      sp.r = narrow<S>(s.obstacles[i].r, index("obstacles", i));
+      sp.r = narrow<S>(s.obstacles[i].r, index("obstacles", i)) + params.margin;
       spheres.push_back(sp);
       input_index.push_back(static_cast<int>(i));
     }
@@ -175,7 +228,7 @@ Json run_closed_form(const ScenarioSpec& s) {
   obs.n_points = points.size();
   obs.spheres = spheres.data();
   obs.n_spheres = spheres.size();
-  const BrakingPolicy<S> policy = braking_policy<S>(s);
+  const BrakingPolicy<S> policy = params.params.braking();
 
   std::vector<std::int64_t> ns;
   ClosedFormResult<S> r;
@@ -199,6 +252,7 @@ Json run_closed_form(const ScenarioSpec& s) {
   Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link, lim,
                             0, 0, Json(nullptr), median(ns));
   out["delta_upper"] = r.status == Status::Ok ? number(r.delta_upper) : Json(0.0);
+  out["margin"] = number(params.margin);
   return out;
 }
 

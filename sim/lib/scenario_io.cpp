@@ -1,6 +1,7 @@
 #include "sim/lib/scenario_io.hpp"
 
 #include "safety/core/capacities.hpp"
+#include "safety/search/margins.hpp"
 
 namespace dz::sim {
 
@@ -37,11 +38,12 @@ BrakingSpec parse_braking(const Json& v, const std::string& path, std::size_t n)
   BrakingSpec b;
   const std::string mode = to_string_value(require_key(v, path, "mode"), join(path, "mode"));
   if (mode == "constant") {
-    reject_unknown_keys(v, path, {"mode", "Tb"});
+    reject_unknown_keys(v, path, {"mode", "Tb", "Tr"});
     b.mode = BrakingSpec::Mode::Constant;
     b.Tb = to_number(require_key(v, path, "Tb"), join(path, "Tb"));
     if (!(b.Tb > 0.0))
       throw InputError(join(path, "Tb"), "must be > 0 s, got " + Json(b.Tb).dump());
+    b.Tr = non_negative(require_key(v, path, "Tr"), join(path, "Tr"));
   } else if (mode == "adaptive") {
     reject_unknown_keys(v, path, {"mode", "qdd_max", "Tr"});
     b.mode = BrakingSpec::Mode::Adaptive;
@@ -55,6 +57,31 @@ BrakingSpec parse_braking(const Json& v, const std::string& path, std::size_t n)
                      "expected \"constant\" or \"adaptive\", got " + describe(Json(mode)));
   }
   return b;
+}
+
+// The optional margin terms default to the core's defaults of the policy (MarginParams).
+MarginSpec parse_margin(const Json& v, const std::string& path) {
+  require_object(v, path);
+  reject_unknown_keys(v, path, {"policy", "age", "C", "Z_d", "Z_r"});
+  MarginSpec m;
+  m.present = true;
+  const std::string pol = to_string_value(require_key(v, path, "policy"), join(path, "policy"));
+  MarginParams<double> d;
+  if (pol == "iso_ts_15066") {
+    m.policy = MarginSpec::Policy::IsoTs15066;
+  } else if (pol == "paper_reproduction") {
+    m.policy = MarginSpec::Policy::PaperReproduction;
+    d = paper_margin_params<double>();
+  } else {
+    throw InputError(join(path, "policy"),
+                     "expected \"iso_ts_15066\" or \"paper_reproduction\", got " +
+                         describe(Json(pol)));
+  }
+  m.age = non_negative(require_key(v, path, "age"), join(path, "age"));
+  m.C = v.contains("C") ? non_negative(v["C"], join(path, "C")) : d.C;
+  m.Z_d = v.contains("Z_d") ? non_negative(v["Z_d"], join(path, "Z_d")) : d.Z_d;
+  m.Z_r = v.contains("Z_r") ? non_negative(v["Z_r"], join(path, "Z_r")) : d.Z_r;
+  return m;
 }
 
 ObstacleSpec parse_obstacle(const Json& v, const std::string& path) {
@@ -97,8 +124,9 @@ ObstacleSpec parse_obstacle(const Json& v, const std::string& path) {
 
 ScenarioSpec parse_scenario(const Json& doc) {
   require_object(doc, "");
-  reject_unknown_keys(doc, "", {"robot", "q", "qd_nominal", "braking", "clearance", "obstacles",
-                                "method", "tolerance", "scalar", "repeat", "id", "comment"});
+  reject_unknown_keys(doc, "", {"robot", "q", "qd_nominal", "braking", "parameters",
+                                "control_period", "margin", "clearance", "obstacles", "method",
+                                "tolerance", "scalar", "repeat", "id", "comment"});
   ScenarioSpec s;
   if (doc.contains("id")) s.id = doc["id"];
   s.robot = parse_robot(require_key(doc, "", "robot"), "robot");
@@ -107,6 +135,19 @@ ScenarioSpec parse_scenario(const Json& doc) {
   s.q = parse_joint_positions(require_key(doc, "", "q"), "q", s.robot);
   s.qd_nominal = parse_joint_velocities(require_key(doc, "", "qd_nominal"), "qd_nominal", s.robot);
   s.braking = parse_braking(require_key(doc, "", "braking"), "braking", n);
+  if (doc.contains("parameters")) {
+    const std::string p = to_string_value(doc["parameters"], "parameters");
+    if (p == "strict") s.parameters = ParametersProfile::Strict;
+    else if (p == "paper_reproduction") s.parameters = ParametersProfile::PaperReproduction;
+    else throw InputError("parameters", "expected \"strict\" or \"paper_reproduction\", got " +
+                                            describe(Json(p)));
+  }
+  if (doc.contains("control_period")) {
+    s.control_period = to_number(doc["control_period"], "control_period");
+    if (!(s.control_period > 0.0))
+      throw InputError("control_period", "must be > 0 s, got " + Json(s.control_period).dump());
+  }
+  if (doc.contains("margin")) s.margin = parse_margin(doc["margin"], "margin");
 
   s.clearance.assign(n_links, 0.0);
   if (doc.contains("clearance")) {

@@ -1,5 +1,6 @@
 // SCENARIO.json / one JSON Lines record of `dz check` (docs/scenario-format.md): robot, q,
-// qd_nominal, braking, clearance, obstacles, method, tolerance, scalar, repeat. Host code:
+// qd_nominal, braking, parameters, control_period, margin, clearance, obstacles, method,
+// tolerance, scalar, repeat. Host code:
 // throws InputError naming the first bad field.
 #pragma once
 #include <array>
@@ -21,9 +22,23 @@ enum class ScalarType { Float, Double };
 struct BrakingSpec {
   enum class Mode { Constant, Adaptive };
   Mode mode{Mode::Constant};
-  double Tb{0};                  // s, > 0 (constant)
+  double Tb{0};                  // s, stopping time, > 0 (constant)
   std::vector<double> qdd_max;   // rad/s^2, n_joints entries > 0 (adaptive)
-  double Tr{0};                  // s, >= 0 (adaptive)
+  double Tr{0};                  // s, reaction time, >= 0 (both modes; strict: >= control_period)
+};
+
+// Which constructor of the parameter set (safety/search/safety_params.hpp) `dz check` uses.
+enum class ParametersProfile { Strict, PaperReproduction };
+
+// The human margin (safety/search/margins.hpp); absent: the obstacles are used as given.
+struct MarginSpec {
+  enum class Policy { IsoTs15066, PaperReproduction };
+  bool present{false};
+  Policy policy{Policy::IsoTs15066};
+  double age{0};   // s, perception age, >= 0
+  double C{0};     // m, >= 0 (default: the core's default of the policy)
+  double Z_d{0};   // m, >= 0
+  double Z_r{0};   // m, >= 0
 };
 
 struct ObstacleSpec {
@@ -43,6 +58,9 @@ struct ScenarioSpec {
   std::vector<double> q;                // rad
   std::vector<double> qd_nominal;       // rad/s
   BrakingSpec braking;
+  ParametersProfile parameters{ParametersProfile::Strict};
+  double control_period{0.002};         // s, > 0
+  MarginSpec margin;
   std::vector<double> clearance;        // m per link (n_links entries), default 0
   std::vector<ObstacleSpec> obstacles;  // base frame, at most kMaxShapes
   CheckMethod method{CheckMethod::Analytic};

@@ -215,7 +215,8 @@ std::vector<std::string> split_lines(const std::string& s) {
 std::string scenario_line(const std::string& id, const std::string& qd,
                           const std::string& extra = "") {
   return "{\"id\": " + id + ", \"robot\": \"comau_smartsix\", \"q\": " + kQ +
-         ", \"qd_nominal\": " + qd + ", \"braking\": {\"mode\": \"constant\", \"Tb\": 0.2823}, " +
+         ", \"qd_nominal\": " + qd +
+         ", \"braking\": {\"mode\": \"constant\", \"Tb\": 0.2823, \"Tr\": 0.002}, " +
          "\"obstacles\": [{\"type\": \"point\", \"p\": [1.05, 0.15, 1.25]}]" + extra + "}";
 }
 
@@ -233,6 +234,16 @@ TEST(DzCli, CheckSingleFile) {
   const DzRun s = dz("check -", slurp(kScenario));
   EXPECT_EQ(s.status, 0) << s.err;
   EXPECT_NE(s.out.find("\"limiting_link\":5"), std::string::npos) << s.out;
+}
+
+// examples/scenario_comau_margin.json: the default ISO/TS 15066 margin through `dz check`,
+// 2.0 (1/30 + 0.002 + 0.2823) + 0.208 + 0.1 + 0.01 = 0.9532 m (docs/braking-and-margins.md).
+TEST(DzCli, CheckMarginExample) {
+  const DzRun r = dz("check '" + std::string(DZ_EXAMPLES_DIR) + "/scenario_comau_margin.json'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* k : {"\"margin\":0.9532,", "\"parameters\":\"strict\"", "\"limiting_link\":5",
+                        "\"delta\":0.787109375,", "\"status\":\"ok\""})
+    EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
 }
 
 TEST(DzCli, CheckSingleFileErrorsExit2) {
@@ -299,7 +310,8 @@ TEST(DzCli, NonOkSafetyStatusExits1) {
   const std::string sc = write_file(
       "overflow_scenario.json",
       "{\"robot\": " + robot + ", \"q\": [0, 0], \"qd_nominal\": [1, 1], \"braking\": "
-      "{\"mode\": \"constant\", \"Tb\": 0.2}, \"obstacles\": [{\"type\": \"point\", \"p\": [1, 0, 0]}]}");
+      "{\"mode\": \"constant\", \"Tb\": 0.2, \"Tr\": 0.002}, "
+      "\"obstacles\": [{\"type\": \"point\", \"p\": [1, 0, 0]}]}");
   DzRun r = dz("check '" + sc + "'");
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("\"status\":\"non_finite\""), std::string::npos) << r.out;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "sim/lib/check_run.hpp"
@@ -22,7 +23,7 @@ Json base() {
     "robot": "comau_smartsix",
     "q": [0, 0.3, -0.4, 0, 0.5, 0],
     "qd_nominal": [1.0, -0.8, 0.9, 1.5, -1.2, 2.0],
-    "braking": {"mode": "constant", "Tb": 0.2823},
+    "braking": {"mode": "constant", "Tb": 0.2823, "Tr": 0.002},
     "obstacles": [
       {"type": "sphere", "c": [1.15, -0.12, 1.05], "r": 0.05},
       {"type": "point", "p": [0.2, 0.9, 0.2]},
@@ -88,6 +89,10 @@ TEST(Scenario, BadFieldsAreNamed) {
   expect_error(d, "braking.Tb", "> 0");
   d["braking"] = {{"mode", "constant"}};
   expect_error(d, "braking.Tb", "missing");
+  d["braking"] = {{"mode", "constant"}, {"Tb", 0.2823}};
+  expect_error(d, "braking.Tr", "missing");  // a reaction time is never defaulted
+  d["braking"] = {{"mode", "constant"}, {"Tb", 0.2823}, {"Tr", -0.001}};
+  expect_error(d, "braking.Tr", ">= 0");
   d["braking"] = {{"mode", "adaptive"}, {"qdd_max", {1, 2}}, {"Tr", 0}};
   expect_error(d, "braking.qdd_max", "expected 6 numbers, got 2");
   d["braking"] = {{"mode", "adaptive"}, {"qdd_max", {1, 2, 3, 4, 5, -6}}, {"Tr", 0}};
@@ -242,17 +247,109 @@ TEST(Scenario, NoObstaclesAndContact) {
 }
 
 TEST(Scenario, AdaptiveWithInstantDecelerationEqualsConstant) {
-  // Eq. 14 + Tr with qdd_max -> inf: T_b(delta) = Tr, i.e. the constant policy with Tb = Tr.
+  // Eq. 14 + Tr with qdd_max -> inf: T(delta) = Tr, i.e. the constant policy whose reaction plus
+  // stopping time Tr + Tb = 0.002 + 0.2823 equals it.
   Json d = base();
-  d["braking"] = {{"mode", "adaptive"}, {"qdd_max", {1e9, 1e9, 1e9, 1e9, 1e9, 1e9}}, {"Tr", 0.2823}};
+  d["braking"] = {
+      {"mode", "adaptive"}, {"qdd_max", {1e9, 1e9, 1e9, 1e9, 1e9, 1e9}}, {"Tr", 0.2843}};
   EXPECT_NEAR(run_check(parse_scenario(d))["delta"].get<double>(),
               check(base(), "analytic")["delta"].get<double>(), 1e-3);
-  // The paper's Comau deceleration bounds: a different, still valid answer.
+  // The paper's Comau deceleration bounds with eq. 14 literally (Tr = 0): only through the
+  // named reproduction hatch; the strict parameter set refuses Tr below one control period.
   d["braking"] = {{"mode", "adaptive"}, {"qdd_max", {6.5, 8.5, 10, 15, 20, 20}}, {"Tr", 0.0}};
-  const Json out = run_check(parse_scenario(d));
+  Json out = run_check(parse_scenario(d));
+  EXPECT_EQ(out["status"], "out_of_range");
+  EXPECT_EQ(out["delta"], 0.0);
+  EXPECT_EQ(out["parameters"], "strict");
+  d["parameters"] = "paper_reproduction";
+  out = run_check(parse_scenario(d));
   EXPECT_EQ(out["status"], "ok");
+  EXPECT_EQ(out["parameters"], "paper_reproduction");
   EXPECT_GT(out["delta"].get<double>(), 0.0);
   EXPECT_LE(out["delta"].get<double>(), 1.0);
+}
+
+// R1 of make_safety_params: Tr >= control_period, in constant mode too.
+TEST(Scenario, StrictParametersNeedOneControlPeriodOfReaction) {
+  for (const char* m : {"analytic", "closed_form"}) {
+    Json d = base();
+    d["braking"]["Tr"] = 0.001;
+    Json out = check(d, m);
+    EXPECT_EQ(out["status"], "out_of_range") << m;
+    EXPECT_EQ(out["delta"], 0.0) << m;
+    d["control_period"] = 0.001;  // the boundary Tr == control_period is accepted
+    EXPECT_EQ(check(d, m)["status"], "ok") << m;
+    d["control_period"] = 0.002;
+    d["parameters"] = "paper_reproduction";
+    EXPECT_EQ(check(d, m)["status"], "ok") << m;
+  }
+  Json d = base();
+  d["control_period"] = 0;
+  expect_error(d, "control_period", "> 0");
+  d = base();
+  d["parameters"] = "lenient";
+  expect_error(d, "parameters", "expected \"strict\" or \"paper_reproduction\"");
+}
+
+// Constant mode: T = Tr + Tb, and for points and spheres delta * T is fixed, so the exact
+// closed form scales as 1 / (Tr + Tb). Before, constant mode ignored Tr.
+TEST(Scenario, ReactionTimeEntersTheZoneInConstantMode) {
+  Json d = base();
+  const double d0 = check(d, "closed_form")["delta"];
+  d["braking"]["Tr"] = 0.1;
+  const double d1 = check(d, "closed_form")["delta"];
+  ASSERT_GT(d0, 0.0);
+  ASSERT_LT(d0, 1.0);
+  EXPECT_NEAR(d1 / d0, (0.002 + 0.2823) / (0.1 + 0.2823), 1e-9);
+}
+
+// The margin K (age + Tr + Tb) + C + Z_d + Z_r inflates every obstacle (K = 2.0 m/s: dz check
+// does not measure the separation), exactly as spheres grown by hand.
+TEST(Scenario, MarginInflatesEveryObstacle) {
+  Json d = base();
+  d["obstacles"] = parse_json_text(R"([{"type": "sphere", "c": [1.2, -0.3, 1.8], "r": 0.05},
+                                        {"type": "point", "p": [1.5, 0.6, 1.2]}])");
+  Json with = d;
+  with["margin"] = {{"policy", "iso_ts_15066"}, {"age", 0.02}, {"C", 0.01}, {"Z_d", 0.02},
+                    {"Z_r", 0.005}};
+  const double m = 2.0 * (0.02 + 0.002 + 0.2823) + 0.035;
+  Json byhand = d;
+  byhand["obstacles"] = {{{"type", "sphere"}, {"c", {1.2, -0.3, 1.8}}, {"r", 0.05 + m}},
+                         {{"type", "sphere"}, {"c", {1.5, 0.6, 1.2}}, {"r", m}}};
+  for (const char* method : {"closed_form", "analytic"}) {
+    const Json a = check(with, method), b = check(byhand, method);
+    ASSERT_EQ(a["status"], "ok") << method;
+    EXPECT_NEAR(a["margin"].get<double>(), m, 1e-15) << method;
+    EXPECT_EQ(b["margin"], 0.0) << method;
+    EXPECT_NEAR(a["delta"].get<double>(), b["delta"].get<double>(), 1e-12) << method;
+    EXPECT_EQ(a["limiting_obstacle"], b["limiting_obstacle"]) << method;
+    EXPECT_GT(a["delta"].get<double>(), 0.0) << method;
+    EXPECT_LT(a["delta"].get<double>(), check(d, method)["delta"].get<double>()) << method;
+  }
+  // Defaults of the core (C = 0.208, Z_d = 0.1, Z_r = 0.01 m) and the paper's policy.
+  with["margin"] = {{"policy", "iso_ts_15066"}, {"age", 0.02}};
+  EXPECT_NEAR(check(with, "closed_form")["margin"].get<double>(),
+              2.0 * (0.02 + 0.002 + 0.2823) + 0.318, 1e-15);
+  with["margin"] = {{"policy", "paper_reproduction"}, {"age", 0.02}};
+  EXPECT_EQ(check(with, "closed_form")["status"], "invalid_argument");  // strict refuses it
+  with["parameters"] = "paper_reproduction";
+  EXPECT_NEAR(check(with, "closed_form")["margin"].get<double>(), 1.6 * (0.02 + 0.002), 1e-15);
+  struct Bad {
+    const char* json;
+    const char* field;
+    const char* needle;
+  };
+  for (const Bad& b : {Bad{R"({"policy": "iso13855", "age": 0.02})", "margin.policy", "expected"},
+                       Bad{R"({"policy": "iso_ts_15066"})", "margin.age", "missing"},
+                       Bad{R"({"policy": "iso_ts_15066", "age": -0.1})", "margin.age", ">= 0"},
+                       Bad{R"({"policy": "iso_ts_15066", "age": 0.1, "Z_d": -0.1})", "margin.Z_d",
+                           ">= 0"},
+                       Bad{R"({"policy": "iso_ts_15066", "age": 0.1, "K": 2})", "margin.K",
+                           "unknown"}}) {
+    Json e = d;
+    e["margin"] = parse_json_text(b.json);
+    expect_error(e, b.field, b.needle);
+  }
 }
 
 TEST(Scenario, ClearanceOnlyLowersDelta) {
