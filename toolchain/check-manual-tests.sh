@@ -5,17 +5,29 @@
 # test known to ctest there. Needs a build of all the tests (cmake --build --preset host-release).
 # Prints every missing name with its requirement ID; exit 1 if any is missing.
 # Usage: toolchain/check-manual-tests.sh [build-dir]     (default build/host-release)
+#        toolchain/check-manual-tests.sh --sources       no build: read TEST(...) macros and
+#                                                        add_test / dz_add_test names from tests/
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build/host-release}
-[ -d "$build/tests" ] || { echo "check-manual-tests: no build in $build (cmake --preset host-release && cmake --build --preset host-release)" >&2; exit 2; }
 names=$(mktemp); trap 'rm -f "$names"' EXIT
-while IFS= read -r exe; do
-  "$exe" --gtest_list_tests 2>/dev/null | awk '/^[^ ]/ { suite = $1; next } /^  / { print suite $1 }' \
-    | sed 's|/[0-9]*$||' >>"$names" || true
-done < <(find "$build/tests" -maxdepth 2 -type f -executable -name 'test_*')
-ctest --test-dir "$build" -N 2>/dev/null | sed -n 's/^ *Test *#[0-9]*: *//p' | sed 's/^/ctest:/' >>"$names"
-[ -s "$names" ] || { echo "check-manual-tests: no test binaries found under $build/tests" >&2; exit 2; }
+if [ "${1:-}" = "--sources" ]; then
+  grep -rhoE '^ *(TEST|TEST_F|TEST_P|TYPED_TEST)\( *[A-Za-z0-9_]+, *[A-Za-z0-9_]+' tests \
+    | sed -E 's/^ *[A-Z_]+\( *//; s/, */./' >>"$names"
+  grep -rhoE '(add_test\(NAME|dz_add_test\() *[A-Za-z0-9_]+' tests --include=CMakeLists.txt \
+    | sed -E 's/.*[( ]([A-Za-z0-9_]+)$/ctest:\1/' >>"$names"
+else
+  build=${1:-build/host-release}
+  [ -d "$build/tests" ] || { echo "check-manual-tests: no build in $build (cmake --preset host-release && cmake --build --preset host-release), or use --sources" >&2; exit 2; }
+  while IFS= read -r exe; do
+    "$exe" --gtest_list_tests 2>/dev/null | awk '/^[^ ]/ { suite = $1; next } /^  / { print suite $1 }' \
+      | sed 's|/[0-9]*$||' >>"$names" || true
+  done < <(find "$build/tests" -maxdepth 2 -type f -executable -name 'test_*')
+  ctest --test-dir "$build" -N 2>/dev/null | sed -n 's/^ *Test *#[0-9]*: *//p' | sed 's/^/ctest:/' >>"$names"
+  unbuilt=$(grep -o '^ctest:test_[A-Za-z0-9_]*' "$names" | sed 's/^ctest://' | while read -r t; do
+    [ -n "$(find "$build/tests" -maxdepth 2 -type f -executable -name "$t")" ] || echo "$t"; done | tr '\n' ' ')
+  [ -z "$unbuilt" ] || echo "check-manual-tests: not built (their tests count as missing): $unbuilt"
+fi
+[ -s "$names" ] || { echo "check-manual-tests: found no tests" >&2; exit 2; }
 missing=0; cited=0
 # Rows of the requirement table: | SR-nn | ... | `Test.A`, `Suite.*`, `ctest:name` |
 while IFS= read -r row; do
