@@ -229,7 +229,7 @@ def run_bench(ctx, target, extra):
         agg = b.get("aggregate_name")
         if (reps == "1" and b.get("run_type") == "iteration") or agg == "median":
             scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
-            res[b["run_name"]] = dict(b, cpu_us=b["cpu_time"] * scale, real_us=b["real_time"] * scale)
+            res[b["run_name"].split("/")[0]] = dict(b, cpu_us=b["cpu_time"] * scale, real_us=b["real_time"] * scale)
     return res, reps
 
 
@@ -305,14 +305,20 @@ def perf_gjk(ctx):
              "run on the same queries in the same run, so the ratios are the figures to compare.", "",
              "| query | own GJK | libccd GJK | libccd MPR | own / libccd GJK | own / libccd MPR | "
              "support calls / query own / GJK / MPR | collide |", "|---|---|---|---|---|---|---|---|"]
+    bold = lambda r, key: f"**{r:.2f}**" if key == "AnalyticDZ_vs_Poly100" else f"{r:.2f}"
     for key, label in GJK_ROWS:
         o, g, m = (res.get(f"BM_{p}_{key}") for p in ("Own", "CcdGjk", "CcdMpr"))
         if not (o and g and m):
             continue
         sc = lambda b: f"{b.get('supp/q', b.get('support_calls', float('nan'))):.1f}"
         lines.append(f"| {label} | {o['cpu_us'] * 1e3:.0f} ns | {g['cpu_us'] * 1e3:.0f} ns | {m['cpu_us'] * 1e3:.0f} ns "
-                     f"| **{o['cpu_us'] / g['cpu_us']:.2f}** | {o['cpu_us'] / m['cpu_us']:.2f} | "
+                     f"| {bold(o['cpu_us'] / g['cpu_us'], key)} | {o['cpu_us'] / m['cpu_us']:.2f} | "
                      f"{sc(o)} / {sc(g)} / {sc(m)} | {o.get('collide', float('nan')):.2f} |")
+    o, g = res.get("BM_Own_AnalyticDZ_vs_Poly100"), res.get("BM_CcdGjk_AnalyticDZ_vs_Poly100")
+    if o and g:
+        r = o["cpu_us"] / g["cpu_us"]
+        lines += ["", f"Goal own / libccd GJK ≤ 0.5 on the analytic DZ vs a 100-vertex polytope: "
+                  f"{'met' if r <= 0.5 else 'NOT met'} in this run ({r:.2f} at load average {load()})."]
     extra = [(k, l) for k, l in (("BM_Own_AnalyticDZ_vs_Poly100_float", "float (the target precision)"),
                                  ("BM_Own_AnalyticDZ_vs_Poly100_distance", "`gjk_distance` (full distance, witnesses)"))
              if k in res]
