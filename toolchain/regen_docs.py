@@ -336,9 +336,16 @@ TARGET_DIR = os.path.join(ROOT, "build/target-m7")
 
 def target_check(ctx):
     """Runs toolchain/target-check.sh once (cross build + report) and returns its output."""
+    log = os.path.join(TARGET_DIR, "target-check.log")
     if not hasattr(ctx, "target_out"):
-        print("regen-docs: toolchain/target-check.sh (cross build)", file=sys.stderr)
-        ctx.target_out = sh(["bash", "toolchain/target-check.sh", TARGET_DIR])
+        if ctx.no_build and os.path.exists(log):
+            with open(log) as f:
+                ctx.target_out = f.read()
+        else:
+            print("regen-docs: toolchain/target-check.sh (cross build)", file=sys.stderr)
+            ctx.target_out = sh(["bash", "toolchain/target-check.sh", TARGET_DIR])
+            with open(log, "w") as f:
+                f.write(ctx.target_out)
     return ctx.target_out
 
 
@@ -353,7 +360,8 @@ def target_sizes(ctx):
              "| object | text | data | bss | float code | double code |", "|---|---:|---:|---:|---:|---:|"]
     for text, data, bss, obj in rows:
         f, d = scal.get(obj, ("–", "–"))
-        name = "total" if obj == "(TOTALS)" else obj
+        name = ("total" if obj == "(TOTALS)" else
+                "link probe `link-probe/probe.elf` (float-only entry point, below)" if obj.endswith("probe.elf") else obj)
         lines.append(f"| {name} | {fmt(text)} | {data} | {bss} | {fmt(f) if f != '–' else f} | "
                      f"{fmt(d) if d != '–' else d} |")
     return lines
