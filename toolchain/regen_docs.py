@@ -284,6 +284,11 @@ def perf_delta(ctx):
         fs = res.get("BM_Capsules_Analytic", {}).get("frac_scaled")
         if fs is not None:
             lines.append(f"| fraction of queries that scale (0 < δ < 1) | {fs:.2f} |")
+    if r:
+        med, pipe = r["analytic_median_us"], r["ratio_libccd_over_analytic"]
+        lines += ["", f"Goals in this run (load average {load()}): default per-query median ≤ 20 µs: "
+                  f"{'met' if med <= 20 else 'NOT met'} ({med:.1f} µs; an absolute time, read it from a quiet run); "
+                  f"≥ 10× faster than the paper's pipeline: {'met' if pipe >= 10 else 'NOT met'} ({pipe:.1f}×)."]
     t = res.get("BM_Triangles_Ratio")
     if t:
         lines += ["", f"With 360 triangles (`BM_Triangles_Ratio`): default median {t['analytic_median_us']:.0f} µs, "
