@@ -175,7 +175,7 @@ def wcet_ccd_cap(ctx):
     with open(os.path.join(ROOT, "sim/lib/ccd_adapter.hpp")) as f:
         src = f.read()
     cap = re.search(r"kCcdMaxIterations\s*=\s*(\d+)", src).group(1)
-    return [stamp("toolchain/regen-docs.sh wcet-ccd-cap") + " (read from `sim/lib/ccd_adapter.hpp`)",
+    return [stamp("toolchain/regen-docs.sh wcet-ccd-cap") + " (read from `sim/lib/ccd_adapter.hpp`)", "",
             f"The custom-collider hook (`delta_search_with`) is outside the counter: its collider's own work must "
             f"be bounded by its owner. The CLI's libccd collider caps libccd's GJK at `kCcdMaxIterations` = {cap} "
             f"iterations (sim/lib/ccd_adapter.hpp, not the own GJK's `kGjkMaxIterations`) and treats reaching the "
@@ -392,7 +392,9 @@ def target_compile_line(ctx):
 # ---------------------------------------------------------------- safety-manual.md
 def manual_stamp(ctx):
     tree = sh(["bash", "toolchain/safety-tree-hash.sh"]).strip()
-    return [f"Certified-core stamp: `safety/` tree `{tree}` (`toolchain/safety-tree-hash.sh`; written by "
+    when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
+    return [f"Certified-core stamp: `safety/` tree `{tree}`, stamped on {when} at commit "
+            f"{git('rev-parse', '--short', 'HEAD')} (`toolchain/safety-tree-hash.sh`; written by "
             "`toolchain/regen-docs.sh manual-stamp`, checked by the ctest `docs_safety_manual_stamp`)."]
 
 
