@@ -155,6 +155,24 @@ def gjk_crosscheck(ctx):
     return lines
 
 
+def gjk_domain_corners(ctx):
+    out = sh([ctx.bin("test_gjk_domain_corners")])
+    rows = re.findall(r"\[domain corners, (\w+)\] (\d+) pairs \((\d+) with \|signed distance\| <= 20 T\): (\d+) "
+                      r"Separated, (\d+) Intersecting, (\d+) Degenerate/Cap; most negative signed distance of a "
+                      r"Separated answer (\S+) m \(T = (\S+) m\); (\d+) beyond -T", out)
+    if len(rows) != 2:
+        raise SystemExit("regen-docs: gjk-domain-corners: figure lines missing from test_gjk_domain_corners")
+    lines = [stamp("toolchain/regen-docs.sh gjk-domain-corners") + " It runs `build/host-release/tests/gjk/"
+             "test_gjk_domain_corners`.", "",
+             "| scalar | pairs (near touching) | Separated / Intersecting / Degenerate or cap | T (m) | "
+             "most negative signed distance behind a Separated answer (m) | Separated hiding an overlap > T |",
+             "|---|---|---|---|---|---|"]
+    for sc, n, near, sep, inter, oth, worst, t, hid in rows:
+        lines.append(f"| {sc} | {int(n):,} ({int(near):,}) | {int(sep):,} / {int(inter):,} / {oth} | {t} | {worst} | "
+                     f"**{hid}** |")
+    return lines
+
+
 # ---------------------------------------------------------------- wcet.md
 def wcet_float(ctx):
     exe = ctx.bin("test_delta_search")
@@ -410,6 +428,7 @@ BLOCKS = {
     "wcet-ratios": ("docs/wcet.md", wcet_ratios, False),
     "closed-form-optimality": ("docs/closed-form.md", closed_form_optimality, False),
     "gjk-crosscheck": ("docs/gjk.md", gjk_crosscheck, False),
+    "gjk-domain-corners": ("docs/gjk.md", gjk_domain_corners, False),
     "target-compile-line": ("docs/target-build.md", target_compile_line, True),
     "target-sizes": ("docs/target-build.md", target_sizes, True),
     "perf-gjk": ("docs/performance.md", perf_gjk, True),
