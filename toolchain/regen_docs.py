@@ -24,7 +24,7 @@ def sh(cmd, cwd=ROOT, env=None, check=True):
         e.update(env)
     p = subprocess.run(cmd, cwd=cwd, env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if check and p.returncode != 0:
-        sys.stderr.write(p.stderr)
+        sys.stderr.write(p.stdout[-4000:] + p.stderr[-4000:])
         raise SystemExit(f"regen-docs: command failed ({p.returncode}): {' '.join(cmd)}")
     return p.stdout
 
