@@ -20,7 +20,7 @@ else
   [ -d "$build/tests" ] || { echo "check-manual-tests: no build in $build (cmake --preset host-release && cmake --build --preset host-release), or use --sources" >&2; exit 2; }
   while IFS= read -r exe; do
     "$exe" --gtest_list_tests 2>/dev/null | awk '/^[^ ]/ { suite = $1; next } /^  / { print suite $1 }' \
-      | sed 's|/[0-9]*$||' >>"$names" || true
+      | sed -E 's|/[0-9]+\.|.|; s|/[0-9]+$||' >>"$names" || true   # typed / parameterised: Suite/0.Name/1
   done < <(find "$build/tests" -maxdepth 2 -type f -executable -name 'test_*')
   ctest --test-dir "$build" -N 2>/dev/null | sed -n 's/^ *Test *#[0-9]*: *//p' | sed 's/^/ctest:/' >>"$names"
   unbuilt=$(grep -o '^ctest:test_[A-Za-z0-9_]*' "$names" | sed 's/^ctest://' | while read -r t; do
