@@ -165,7 +165,7 @@ def gjk_domain_corners(ctx):
     lines = [stamp("toolchain/regen-docs.sh gjk-domain-corners") + " It runs `build/host-release/tests/gjk/"
              "test_gjk_domain_corners`.", "",
              "| scalar | pairs (near touching) | Separated / Intersecting / Degenerate or cap | T (m) | "
-             "most negative signed distance behind a Separated answer (m) | Separated hiding an overlap > T |",
+             "smallest signed distance behind a Separated answer (m; < 0 is an overlap) | Separated hiding an overlap > T |",
              "|---|---|---|---|---|---|"]
     for sc, n, near, sep, inter, oth, worst, t, hid in rows:
         lines.append(f"| {sc} | {int(n):,} ({int(near):,}) | {int(sep):,} / {int(inter):,} / {oth} | {t} | {worst} | "
