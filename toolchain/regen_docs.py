@@ -234,6 +234,59 @@ def closed_form_optimality(ctx):
             f"| 32-piece cover residual | ≤ {f(rho)} m = {f(rho_d)} in δ | – |"]
 
 
+def closed_form_accuracy(ctx):
+    out = sh([ctx.bin("test_closed_form")])
+    pt = re.search(r"point: constrained (\d+)/(\d+), worst above (\S+), worst below (\S+)", out)
+    sp = re.search(r"sphere: constrained (\d+)/(\d+), worst above (\S+), worst gap below (\S+)", out)
+    fl = re.search(r"float vs double: worst \|delta_f - delta_d\| = (\S+)", out)
+    if not (pt and sp and fl):
+        raise SystemExit("regen-docs: closed-form-accuracy: figure lines missing from test_closed_form")
+    return [stamp("toolchain/regen-docs.sh closed-form-accuracy") + " It runs `build/host-release/tests/search/"
+            "test_closed_form`.", "",
+            "| test | cases (constrained) | closed form above the brute force, worst | below it, worst | asserted |",
+            "|---|---|---|---|---|",
+            f"| points (`ClosedForm.PointMatchesBruteForce`) | {int(pt[2]):,} ({int(pt[1]):,}) | {pt[3]} | {pt[4]} | "
+            "≤ +1e-9, ≥ −1e-6 |",
+            f"| spheres, conservative end δ_lo (`ClosedForm.SphereIsConservativeWithSmallGap`) | {int(sp[2]):,} "
+            f"({int(sp[1]):,}) | {sp[3]} | {sp[4]} | ≤ +1e-9 (rounding), gap ≤ 1e-6 |",
+            f"| float vs double (`ClosedForm.MultiLinkAndFloat`), worst \|δ_f − δ_d\| | – | {fl[1]} | – | < 1e-3 |"]
+
+
+def safety_property(ctx):
+    tot = {}
+    for shard in range(4):
+        out = sh([ctx.bin(f"test_safety_property_shard{shard}")])
+        for sc, n, con, zero, one, err, chk, vio, worst in re.findall(
+                r"(double|float): scenarios (\d+) \(constrained (\d+), delta=0 (\d+), delta=1 (\d+), errors (\d+)\), "
+                r"checks (\d+), violations (\d+), worst margin (\S+) m", out):
+            t = tot.setdefault(sc, [0] * 7 + [float("inf")])
+            for i, v in enumerate((n, con, zero, one, err, chk, vio)):
+                t[i] += int(v)
+            t[7] = min(t[7], float(worst))
+        m = re.search(r"closed form: scenarios (\d+), checks (\d+), violations (\d+), search above its upper end (\d+)",
+                      out)
+        t = tot.setdefault("closed form", [0] * 4)
+        for i in range(4):
+            t[i] += int(m.group(i + 1))
+    mono = re.search(r"monotonicity: (\d+) trials, (\d+) constrained, (\d+) increased, (\d+) decreased \(search\), "
+                     r"(\d+) decreased \(closed form\)", sh([ctx.bin("test_safety_property_monotone")]))
+    pct = lambda a, b: f"{100.0 * a / b:.0f} %"
+    lines = [stamp("toolchain/regen-docs.sh safety-property") + " It runs `build/host-release/tests/search/"
+             "test_safety_property_shard{0,1,2,3}` and `test_safety_property_monotone`.", "",
+             "| scalar | scenarios | constrained / δ = 0 / δ = 1 | errors | checks | violations | smallest margin, search and closed form (m; the check allows −1e-9) |",
+             "|---|---|---|---|---|---|---|"]
+    for sc in ("double", "float"):
+        n, con, zero, one, err, chk, vio, worst = tot[sc]
+        lines.append(f"| {sc} | {n:,} | {pct(con, n)} / {pct(zero, n)} / {pct(one, n)} | {err} | {chk:,} | **{vio}** | "
+                     f"{worst:.2g} |")
+    c = tot["closed form"]
+    lines += ["", f"- Closed form through the same check (obstacle sets without capsules): {c[0]:,} scenarios, "
+              f"{c[1]:,} checks, **{c[2]}** violations; the search above the closed form's `delta_upper`: {c[3]}.",
+              f"- Monotonicity: {int(mono[1]):,} trials ({int(mono[2]):,} constrained): δ rose in {mono[3]} after "
+              f"shrinking the obstacles, fell in **{mono[4]}** (search) and **{mono[5]}** (closed form)."]
+    return lines
+
+
 # ---------------------------------------------------------------- benchmarks
 def run_bench(ctx, target, extra):
     exe = ctx.bin(target)
@@ -427,6 +480,8 @@ BLOCKS = {
     "wcet-float": ("docs/wcet.md", wcet_float, False),
     "wcet-ratios": ("docs/wcet.md", wcet_ratios, False),
     "closed-form-optimality": ("docs/closed-form.md", closed_form_optimality, False),
+    "closed-form-accuracy": ("docs/closed-form.md", closed_form_accuracy, False),
+    "safety-property": ("docs/closed-form.md", safety_property, False),
     "gjk-crosscheck": ("docs/gjk.md", gjk_crosscheck, False),
     "gjk-domain-corners": ("docs/gjk.md", gjk_domain_corners, False),
     "target-compile-line": ("docs/target-build.md", target_compile_line, True),
