@@ -173,6 +173,24 @@ def gjk_domain_corners(ctx):
     return lines
 
 
+def kinematics_accuracy(ctx):
+    out = sh([ctx.bin("test_kinematics")])
+    fd = dict(re.findall(r"\[measured\] (\w+): max relative velocity error vs FD = (\S+)", out))
+    fl = {p: (a, b) for p, a, b in re.findall(
+        r"\[measured\] (\w+): float-double max position error (\S+) m, velocity (\S+) \(rel\)", out)}
+    if not fd or not fl:
+        raise SystemExit("regen-docs: kinematics-accuracy: [measured] lines missing from test_kinematics")
+    lines = [stamp("toolchain/regen-docs.sh kinematics-accuracy") + " It runs `build/host-release/tests/kinematics/"
+             "test_kinematics` and collects its `[measured]` lines.", "",
+             "| preset | velocity vs central FD, max relative error (asserted 1e-6) | float − double, max position "
+             "error (m, asserted 2e-6) | float − double, max velocity error / (1 m/s + \|v\|) (asserted 2e-6) |",
+             "|---|---|---|---|"]
+    for p in fd:
+        a, b = fl.get(p, ("–", "–"))
+        lines.append(f"| {p} | {fd[p]} | {a} | {b} |")
+    return lines
+
+
 # ---------------------------------------------------------------- wcet.md
 def wcet_float(ctx):
     exe = ctx.bin("test_delta_search")
@@ -477,6 +495,7 @@ BLOCKS = {
     "scenario-output": ("docs/scenario-format.md", scenario_output, False),
     "cli-zone": ("docs/cli.md", cli_zone, False),
     "cli-check": ("docs/cli.md", cli_check, False),
+    "kinematics-accuracy": ("docs/kinematics.md", kinematics_accuracy, False),
     "wcet-float": ("docs/wcet.md", wcet_float, False),
     "wcet-ratios": ("docs/wcet.md", wcet_ratios, False),
     "closed-form-optimality": ("docs/closed-form.md", closed_form_optimality, False),
