@@ -11,7 +11,8 @@
 #                gcc-arm-none-eabi + libstdc++-arm-none-eabi-newlib).
 #   --quick      skip the target build; benchmarks with 1 repetition.
 #   BLOCK ...    only these, e.g. `toolchain/regen-docs.sh manual-stamp cli-zone cli-check`.
-# Cost of a full run on 2 shared cores: the builds, ~1 min of cross-checks, ~3 min of benchmarks.
+# Cost of a full run on 2 shared cores with everything built: about 4.5 min at load 5-6 (target check
+# ~1 min incremental, tests ~1.5 min, benchmarks ~2 min); the first build of the binaries comes on top.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exec python3 toolchain/regen_docs.py "$@"

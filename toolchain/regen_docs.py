@@ -10,6 +10,7 @@ import datetime
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -546,9 +547,12 @@ def main():
     if not os.path.exists(os.path.join(args.build_dir, "CMakeCache.txt")):
         sh(["cmake", "--preset", "host-release"])
     ctx = Ctx(args)
-    for n in names:
-        path, gen, _ = BLOCKS[n]
-        replace_block(path, n, gen(ctx))
+    try:
+        for n in names:
+            path, gen, _ = BLOCKS[n]
+            replace_block(path, n, gen(ctx))
+    finally:
+        shutil.rmtree(ctx.tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":
