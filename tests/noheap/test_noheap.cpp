@@ -1,8 +1,11 @@
-// Proves that the whole safety/ API performs zero heap allocations, in float and double:
-// kinematics (FK + Jacobian), the three danger-zone representations, GJK (intersection and
-// distance on every primitive), braking/clearance/margins, the closed form and the
-// delta-search with every zone method and both braking modes.
-// The hook itself is tested first, so this test can fail.
+// Proves that the safety/ API performs zero heap allocations, in float and double, on inputs that
+// reach the interesting branch of every entry point: each call below is made while the counting
+// hook is armed, on a scene where its answer lies strictly inside (0, 1) (delta-search, closed
+// form, beta*), or is the named GJK status (Intersecting / Separated) with a checked distance, and
+// each answer is asserted AFTER the hook is disarmed, so that a path that silently stopped running
+// fails the test. One test per module, so a failure names the module that allocated.
+// The hook itself is tested first, so this test can fail. Under a sanitizer the hook is inert and
+// every test reports SKIPPED (GTEST_SKIP), never passed.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -21,6 +24,7 @@
 #include "safety/search/closed_form.hpp"
 #include "safety/search/delta_search.hpp"
 #include "safety/search/margins.hpp"
+#include "safety/search/swept_distance.hpp"
 #include "tests/noheap/alloc_counter.hpp"
 
 namespace dz {
@@ -40,143 +44,346 @@ TEST(NoHeap, HookCountsAllocations) {
   EXPECT_EQ(*p, 42);
 }
 
-// Static storage for the large objects (the target keeps them static too).
+// Counts the allocations made by f() (f must not allocate itself: results go to plain storage).
+template <class F>
+std::size_t allocations_of(F&& f) {
+  test::arm_alloc_counter();
+  f();
+  return test::disarm_alloc_counter();
+}
+
+template <class S>
+bool in_open_unit(S x) {
+  return x > S(0) && x < S(1);
+}
+
+using JV6 = JointVector<double, kMaxJoints>;
+
+// The scene: Comau Smart Six at a mid-workspace pose, brisk speeds (inside q/qd limits), and one
+// obstacle of each kind just ahead of the tip: the tip ball of eqs. 10-12 at delta contains
+// r_b + t v_b iff t <= T_b delta, so an obstacle surface at t = T_b / 2 gives delta ~ 1/2.
 template <class S>
 struct World {
-  DhChain<S> chain;
-  ObstacleSet<S> obstacles;
+  using JV = JointVector<S, kMaxJoints>;
+  DhChain<S, kMaxJoints> chain;
+  JV q = JV::Zero(), qd = JV::Zero();
+  LinkState<S> links[kMaxJoints + 1];
+  std::size_t n_links = 0;
+  Vec3<S> ahead;  // r_b + (T_b / 2) v_b of the tip link
+  Vec3<S> dir;    // unit v_b of the tip link
+  Vec3<S> side;   // a unit vector orthogonal to dir
+  ObstacleSet<S> set_of_kind[5];  // point, sphere, capsule, triangle, polytope
+  ObstacleSet<S> all;             // the five together
+  ConvexPolytope<S> cube;         // 2 cm cube whose face contains `ahead`
   SampledHull200<S> hull200;
   SampledHull435<S> hull435;
   ExactMeshDefault<S> mesh;
-  ConvexPolytope<S> poly;
+  BrakingPolicy<S> adaptive;  // eq. 14 with the preset's qdd_max, T_r = 50 ms
+  static constexpr S kTb = S(0.2823);
+
+  World() {
+    (void)make_preset(Preset::ComauSmartSix, chain);
+    const double q6[6] = {0.3, 0.2, -0.4, 0.5, 0.6, 0.1};
+    const double qd6[6] = {1.2, -0.9, 1.1, 1.5, -1.0, 2.0};
+    for (int i = 0; i < 6; ++i) {
+      q[i] = S(q6[i]);
+      qd[i] = S(qd6[i]);
+    }
+    WireModel<S, kMaxJoints> w;
+    (void)wire_model(chain, q, qd, w);
+    (void)link_states(w, links, n_links);
+    adaptive.mode = BrakingPolicy<S>::Adaptive;
+    adaptive.Tr = S(0.05);
+    adaptive.n_joints = 6;
+    for (std::size_t i = 0; i < 6; ++i) adaptive.qdd_max[i] = chain.qdd_max[i];
+    const LinkState<S>& tip = links[n_links - 1];
+    dir = tip.v_b.normalized();
+    side = dir.unitOrthogonal();
+    ahead = tip.r_b + S(0.5) * kTb * tip.v_b;
+    const Vec3<S> up = dir.cross(side);
+    const S h = S(0.01);
+    cube.n = 0;
+    for (int i = 0; i < 8; ++i) {
+      const S a = (i & 1) ? h : -h, b = (i & 2) ? h : -h, c = (i & 4) ? S(2) * h : S(0);
+      (void)cube.push(Vec3<S>(ahead + a * side + b * up + c * dir));
+    }
+    (void)set_of_kind[0].add_point(ahead);
+    (void)set_of_kind[1].add_sphere(Vec3<S>(ahead + h * dir), h);
+    (void)set_of_kind[2].add_capsule(Vec3<S>(ahead + h * dir - h * side),
+                                     Vec3<S>(ahead + h * dir + h * side), h);
+    (void)set_of_kind[3].add_triangle(Vec3<S>(ahead + h * side), Vec3<S>(ahead - h * side + h * up),
+                                      Vec3<S>(ahead - h * side - h * up));
+    (void)set_of_kind[4].add_convex(cube);
+  }
 };
 
 template <class S>
 World<S>& world() {
-  static World<S> w;
+  static World<S> w;  // static storage: the obstacle sets are ~100 kB each
   return w;
 }
 
 template <class S>
-std::size_t exercise_everything(std::uint32_t& checksum) {
+struct NoHeap : ::testing::Test {};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(NoHeap, Scalars);
+
+TYPED_TEST(NoHeap, SceneIsInsideTheJointLimits) {
+  using S = TypeParam;
   World<S>& w = world<S>();
-  using JV = JointVector<S, kMaxJoints>;
-  JV q = JV::Zero(), qd = JV::Zero();
-  const S q6[6] = {S(0.1), S(0.3), S(-0.4), S(0.2), S(0.5), S(-0.3)};
-  const S qd6[6] = {S(1.0), S(-0.8), S(0.9), S(1.5), S(-1.2), S(2.0)};
-  for (int i = 0; i < 6; ++i) {
-    q[i] = q6[i];
-    qd[i] = qd6[i];
-  }
-  std::uint32_t ok = 0;
-  volatile S sink = S(0);
+  EXPECT_EQ(check_joint_limits(w.chain, w.q, w.qd), Status::Ok);
+  EXPECT_EQ(w.n_links, 6u);
+  EXPECT_GT(w.links[w.n_links - 1].v_b.norm(), S(1));
+}
 
-  test::arm_alloc_counter();
-  // Kinematics.
-  ok += make_preset(Preset::ComauSmartSix, w.chain) == Status::Ok;
-  WireModel<S, kMaxJoints> wire;
-  ok += wire_model(w.chain, q, qd, wire) == Status::Ok;
-  ok += check_joint_limits(w.chain, q, qd) == Status::Ok;
-  LinkState<S> links[kMaxJoints + 1];
-  std::size_t n_links = 0;
-  ok += link_states(wire, links, n_links) == Status::Ok;
+TYPED_TEST(NoHeap, Kinematics) {
+  using S = TypeParam;
+  DZ_REQUIRE_HOOK();
+  World<S>& w = world<S>();
+  static DhChain<S, kMaxJoints> chain;
+  static WireModel<S, kMaxJoints> wire;
+  static LinkState<S> links[kMaxJoints + 1];
+  Status st[4];
+  std::size_t nl = 0;
+  Vec3<S> jv = Vec3<S>::Zero();
+  const std::size_t n = allocations_of([&] {
+    st[0] = make_preset(Preset::Ur5e, chain);
+    st[1] = check_joint_limits(w.chain, w.q, w.qd);
+    st[2] = wire_model(w.chain, w.q, w.qd, wire);
+    st[3] = link_states(wire, links, nl);
+    for (std::size_t j = 0; j < 6; ++j) jv += wire.jacobian(wire.n_frames - 1, j) * w.qd[Eigen::Index(j)];
+  });
+  EXPECT_EQ(n, 0u);
+  for (Status s : st) EXPECT_EQ(s, Status::Ok);
+  EXPECT_EQ(chain.n_joints, 6u);
+  EXPECT_EQ(nl, w.n_links);
+  // J qd is the tip velocity (eq. of the wire model): the Jacobian path ran on real numbers.
+  const S tol = std::is_same<S, float>::value ? S(1e-4) : S(1e-10);
+  EXPECT_LE((jv - wire.velocity[wire.n_frames - 1]).norm(), tol * (S(1) + jv.norm()));
+  EXPECT_GT(jv.norm(), S(1));
+}
 
-  // Danger zones: analytic, sampled (200 / 435), exact mesh and the exact zone itself.
+// The tip's full-speed zone in its three representations (round cone, two sampled hulls, mesh).
+template <class S>
+void build_tip_zones(World<S>& w, DangerZone<S>& z, Status (&st)[4]) {
+  const LinkState<S>& tip = w.links[w.n_links - 1];
+  st[0] = make_danger_zone(tip, w.kTb, S(1), z);
+  st[1] = w.hull200.build(z);
+  st[2] = w.hull435.build(z);
+  st[3] = w.mesh.build(z, tip, w.kTb, S(1));
+}
+
+TYPED_TEST(NoHeap, DangerZones) {
+  using S = TypeParam;
+  DZ_REQUIRE_HOOK();
+  World<S>& w = world<S>();
+  const LinkState<S>& tip = w.links[w.n_links - 1];
   DangerZone<S> z;
-  const S Tb = S(0.2823);
-  ok += make_danger_zone(links[2], Tb, S(1), z) == Status::Ok;
-  ok += w.hull200.build(z) == Status::Ok;
-  ok += w.hull435.build(z) == Status::Ok;
-  ok += w.mesh.build(z, links[2], Tb, S(1)) == Status::Ok;
-  sink = sink + w.hull200.support(Vec3<S>(1, 0, 0)).x() + w.hull435.support(Vec3<S>(0, 1, 0)).y() +
-         w.mesh.vertex[3].z();
+  Status st[4], sd[2];
+  DzDistance<S> inside{}, outside{};
+  const std::size_t n = allocations_of([&] {
+    build_tip_zones(w, z, st);
+    // The point ahead is inside the full-speed zone; one 1 m further along v_b is outside.
+    sd[0] = exact_dz_distance(tip, w.kTb, S(1), w.ahead, inside);
+    sd[1] = exact_dz_distance(tip, w.kTb, S(1), Vec3<S>(w.ahead + w.dir), outside);
+  });
+  EXPECT_EQ(n, 0u);
+  for (Status s : st) EXPECT_EQ(s, Status::Ok);
+  for (Status s : sd) EXPECT_EQ(s, Status::Ok);
+  EXPECT_TRUE(w.hull200.built());
+  EXPECT_TRUE(w.hull435.built());
+  EXPECT_TRUE(w.mesh.built());
+  EXPECT_GT(w.mesh.outward_bound(), S(0));
+  EXPECT_LT(inside.upper, S(0));
+  EXPECT_GT(outside.lower, S(0));
+  EXPECT_LE(outside.lower, outside.upper);
+}
 
-  // GJK on every primitive against the zone.
-  w.poly.n = 0;
-  for (int i = 0; i < 100; ++i)
-    (void)w.poly.push(Vec3<S>(S(0.5) + S(0.01) * S(i % 10), S(0.02) * S(i % 7), S(0.9) + S(0.01) * S(i % 3)));
-  Sphere<S> sph{Vec3<S>(S(0.6), S(0), S(1.0)), S(0.1)};
-  Capsule<S> cap{Vec3<S>(S(0.4), S(-0.3), S(1.0)), Vec3<S>(S(0.4), S(0.3), S(1.0)), S(0.05)};
-  Triangle<S> tri{{Vec3<S>(1, 0, 0), Vec3<S>(0, 1, 0), Vec3<S>(0, 0, 1)}};
-  Point<S> pt{Vec3<S>(S(2), S(2), S(2))};
-  const auto r1 = gjk_distance<S>(z, w.poly);
-  const auto r2 = gjk_intersect<S>(z, sph);
-  const auto r3 = gjk_distance<S>(w.hull200, cap);
-  const auto r4 = gjk_intersect<S>(w.hull435, tri);
-  const auto r5 = gjk_distance<S>(z, pt);
-  checksum += r1.support_calls + r2.support_calls + r3.support_calls + r4.support_calls + r5.support_calls;
+TYPED_TEST(NoHeap, Gjk) {
+  using S = TypeParam;
+  DZ_REQUIRE_HOOK();
+  World<S>& w = world<S>();
+  DangerZone<S> z;
+  Status st[4];
+  build_tip_zones(w, z, st);
+  for (Status s : st) ASSERT_EQ(s, Status::Ok);
+  const LinkState<S>& tip = w.links[w.n_links - 1];
+  // Two spheres 0.3 m apart surface to surface; a capsule 0.2 m beyond the zone's far end.
+  const Sphere<S> s1{Vec3<S>(S(1), S(0), S(1)), S(0.1)}, s2{Vec3<S>(S(1.5), S(0), S(1)), S(0.1)};
+  const Vec3<S> far_c = z.o_b + (z.R_b + S(0.25)) * w.dir;
+  const Capsule<S> cap{Vec3<S>(far_c - S(0.1) * w.side), Vec3<S>(far_c + S(0.1) * w.side), S(0.05)};
+  const Triangle<S> tri{{Vec3<S>(tip.r_b + S(0.5) * w.side), Vec3<S>(tip.r_b - S(0.5) * w.side),
+                         Vec3<S>(tip.r_b + S(0.5) * w.dir)}};
+  const Point<S> inside{w.ahead};
+  const Vec3<S> guess = w.dir;
+  GjkResult<S> r[9];
+  const std::size_t n = allocations_of([&] {
+    r[0] = gjk_distance<S>(s1, s2);                 // Separated, distance 0.3
+    r[1] = gjk_intersect<S>(z, inside);             // Intersecting (point inside the zone)
+    r[2] = gjk_intersect<S>(z, cap);                // Separated
+    r[3] = gjk_distance<S>(z, cap);                 // Separated, distance ~0.2
+    r[4] = gjk_distance<S>(w.hull200, cap);         // packed vertex-list support
+    r[5] = gjk_intersect<S>(w.hull435, tri);        // Intersecting
+    r[6] = gjk_distance<S>(z, w.cube, guess, S(0)); // warm start, Intersecting (cube in the zone)
+    r[7] = gjk_intersect<S>(w.mesh, cap, guess);    // warm start, Separated
+    r[8] = gjk_distance<S>(w.mesh, cap);            // Separated
+  });
+  EXPECT_EQ(n, 0u);
+  const S tol = std::is_same<S, float>::value ? S(1e-4) : S(1e-8);
+  EXPECT_EQ(r[0].status, GjkStatus::Separated);
+  EXPECT_NEAR(r[0].distance, S(0.3), tol);
+  EXPECT_EQ(r[1].status, GjkStatus::Intersecting);
+  EXPECT_EQ(r[2].status, GjkStatus::Separated);
+  EXPECT_EQ(r[3].status, GjkStatus::Separated);
+  // The capsule axis is orthogonal to v_b at 0.25 m beyond the far ball's pole: gap 0.2 m.
+  const S gap = round_cone_capsule_gap(z, cap.a, cap.b, cap.r);
+  EXPECT_NEAR(r[3].distance, gap, S(100) * tol);
+  EXPECT_NEAR(gap, S(0.2), S(0.01));
+  EXPECT_EQ(r[4].status, GjkStatus::Separated);
+  // The hull contains the round cone and lies within outward_bound() of it.
+  EXPECT_LE(r[4].distance, r[3].distance + tol);
+  EXPECT_GE(r[4].distance, r[3].distance - w.hull200.outward_bound() - tol);
+  EXPECT_EQ(r[5].status, GjkStatus::Intersecting);
+  EXPECT_EQ(r[6].status, GjkStatus::Intersecting);
+  EXPECT_EQ(r[7].status, GjkStatus::Separated);
+  EXPECT_EQ(r[8].status, GjkStatus::Separated);
+  EXPECT_GT(r[8].distance, S(0.1));
+}
 
-  // Exact-zone oracle.
-  DzDistance<S> dd;
-  ok += exact_dz_distance(links[2], Tb, S(1), Vec3<S>(S(1), S(1), S(1)), dd) == Status::Ok;
-  sink = sink + dd.lower + dd.upper;
-
-  // Policies.
-  BrakingPolicy<S> adaptive;
-  adaptive.mode = BrakingPolicy<S>::Adaptive;
-  adaptive.Tr = S(0.05);
-  adaptive.n_joints = 6;
-  for (std::size_t i = 0; i < 6; ++i) adaptive.qdd_max[i] = w.chain.qdd_max[i];
-  BrakingLaw<S> law;
-  ok += make_braking_law(adaptive, qd.data(), 6, law) == Status::Ok;
-  S beta = S(0), margin = S(0);
-  ok += beta_star(S(0.05), S(0.4), beta) == Status::Ok;
-  ok += human_margin(MarginPolicy::Iso13855, S(0.03), S(0.002), S(0.05), Tb, S(0.8), margin) ==
-        Status::Ok;
-  sink = sink + beta + margin;
-
-  // Closed form (points and spheres).
-  const Vec3<S> pts[2] = {Vec3<S>(S(0.8), S(0.1), S(1.1)), Vec3<S>(S(-0.5), S(0.5), S(0.5))};
-  ClosedFormObstacles<S> cfo;
-  cfo.points = pts;
-  cfo.n_points = 2;
-  cfo.spheres = &sph;
-  cfo.n_spheres = 1;
-  const auto cf = closed_form_delta(links, n_links, w.chain.clearance, cfo, law);
-  ok += cf.status == Status::Ok;
-
-  // delta-search: every method, both braking modes, thick links, all shape kinds.
-  w.obstacles.clear();
-  ok += w.obstacles.add_point(pts[0]) == Status::Ok;
-  ok += w.obstacles.add_sphere(sph.c, sph.r) == Status::Ok;
-  ok += w.obstacles.add_capsule(cap.a, cap.b, cap.r, S(0.01)) == Status::Ok;
-  ok += w.obstacles.add_triangle(tri.v[0], tri.v[1], tri.v[2]) == Status::Ok;
-  ok += w.obstacles.add_convex(w.poly) == Status::Ok;
-  SearchConfig<S> cfg;
-  for (int m = 0; m < 3; ++m) {
-    cfg.method = static_cast<ZoneMethod>(m);
-    cfg.braking = BrakingPolicy<S>{};
-    const auto d1 = delta_search(w.chain, q, qd, w.obstacles, cfg);
-    cfg.braking = adaptive;
-    const auto d2 = delta_search(w.chain, q, qd, w.obstacles, cfg);
-    ok += d1.status == Status::Ok;
-    ok += d2.status == Status::Ok;
-    checksum += d1.support_calls + d2.support_calls;
+TYPED_TEST(NoHeap, PoliciesAndClosedForm) {
+  using S = TypeParam;
+  DZ_REQUIRE_HOOK();
+  World<S>& w = world<S>();
+  const BrakingPolicy<S>& adaptive = w.adaptive;
+  BrakingPolicy<S> constant;  // T_b = 0.2823 s, T_r = 0
+  const Vec3<S> pts[2] = {w.ahead, Vec3<S>(S(-3), S(3), S(0.5))};
+  const Sphere<S> sph[1] = {{Vec3<S>(w.ahead + S(0.02) * w.dir), S(0.02)}};
+  S clearance[kMaxLinks] = {};
+  clearance[w.n_links - 1] = S(0.05);
+  Status st[6];
+  BrakingLaw<S> law_c, law_a;
+  S beta = S(0), margin = S(0), tb = S(0);
+  ApparentBraking<S> app;
+  bool c15 = false;
+  ClosedFormResult<S> cf[3];
+  const std::size_t n = allocations_of([&] {
+    st[0] = make_braking_law(constant, w.qd, 6, law_c);
+    st[1] = make_braking_law(adaptive, w.qd, 6, law_a);
+    st[2] = beta_star(S(0.05), S(0.4), beta);
+    st[3] = apparent_braking_time(w.kTb, beta, app);
+    st[4] = human_margin(MarginPolicy::Iso13855, S(0.03), S(0.002), S(0.05), w.kTb, S(0.8), margin);
+    st[5] = braking_time(adaptive, w.qd, 6, tb);
+    c15 = condition_15_holds(Vec3<S>(S(0.5), S(0), S(0)), Vec3<S>(S(1), S(0), S(0)), w.kTb, S(0.05));
+    cf[0] = closed_form_delta(w.links, w.n_links, static_cast<const S*>(nullptr),
+                              ClosedFormObstacles<S>{pts, 2, nullptr, 0}, law_c);
+    cf[1] = closed_form_delta(w.links, w.n_links, clearance,
+                              ClosedFormObstacles<S>{pts, 2, sph, 1}, law_a);
+    cf[2] = closed_form_delta(w.chain, w.q, w.qd, ClosedFormObstacles<S>{nullptr, 0, sph, 1}, constant);
+  });
+  EXPECT_EQ(n, 0u);
+  for (Status s : st) EXPECT_EQ(s, Status::Ok);
+  EXPECT_NEAR(beta, S(0.875), S(1e-6));  // 1 - 0.05 / 0.4 (eq. 17)
+  EXPECT_FALSE(app.must_rest);
+  EXPECT_NEAR(app.Tb_star, w.kTb / S(0.875), S(1e-5));
+  EXPECT_GT(margin, S(0.5));
+  EXPECT_GT(tb, adaptive.Tr);
+  EXPECT_TRUE(c15);  // 0.2823 * 0.5 <= 0.5 * 0.45
+  for (const auto& c : cf) {
+    EXPECT_EQ(c.status, Status::Ok);
+    EXPECT_TRUE(in_open_unit(c.delta)) << c.delta;
+    EXPECT_GE(c.delta_upper, c.delta);
   }
-  w.chain.clearance[2] = S(0.08);
-  cfg.method = ZoneMethod::Analytic;
-  ok += delta_search(w.chain, q, qd, w.obstacles, cfg).status == Status::Ok;
-  w.chain.clearance[2] = S(0);
-  const std::size_t allocations = test::disarm_alloc_counter();
-  (void)sink;
-  checksum += ok;
-  // 25 calls above must have succeeded: a refactor that silently skips work fails here.
-  EXPECT_EQ(ok, 25u);
-  return allocations;
+  // Point on the tip's path at t = T_b / 2: the closed form's delta is 1/2 (within rounding).
+  EXPECT_NEAR(cf[0].delta, S(0.5), S(1e-3));
+  EXPECT_EQ(cf[0].limiting_obstacle, 0);
+  EXPECT_EQ(cf[1].limiting_link, int(w.n_links) - 1);
 }
 
-TEST(NoHeap, WholeSafetyApiDouble) {
-  DZ_REQUIRE_HOOK();
-  std::uint32_t checksum = 0;
-  EXPECT_EQ(exercise_everything<double>(checksum), 0u);
-  EXPECT_GT(checksum, 0u);
-}
+// Caller-supplied predicate of delta_search_with: the round cone against the obstacle set by GJK.
+template <class S>
+struct GjkCollider {
+  const ObstacleSet<S>* set{nullptr};
+  bool collides(const DangerZone<S>& zone, std::size_t j) {
+    return gjk_intersect<S>(zone, ObstacleView<S>{set, j}).collides();
+  }
+};
 
-TEST(NoHeap, WholeSafetyApiFloat) {
+template <class S>
+struct SearchRun {
+  DeltaResult<S> r;
+  int expect_obstacle;
+};
+
+TYPED_TEST(NoHeap, DeltaSearchEveryPath) {
+  using S = TypeParam;
   DZ_REQUIRE_HOOK();
-  std::uint32_t checksum = 0;
-  EXPECT_EQ(exercise_everything<float>(checksum), 0u);
-  EXPECT_GT(checksum, 0u);
+  World<S>& w = world<S>();
+  const BrakingPolicy<S>& adaptive = w.adaptive;
+  // The five kinds together; the point (index 0) is the nearest and limits delta.
+  w.all.clear();
+  ASSERT_EQ(w.all.add_point(w.ahead), Status::Ok);
+  ASSERT_EQ(w.all.add_sphere(Vec3<S>(w.ahead + S(0.05) * w.dir), S(0.02)), Status::Ok);
+  ASSERT_EQ(w.all.add_capsule(Vec3<S>(w.ahead + S(0.08) * w.dir - S(0.02) * w.side),
+                              Vec3<S>(w.ahead + S(0.08) * w.dir + S(0.02) * w.side), S(0.01)),
+            Status::Ok);
+  ASSERT_EQ(w.all.add_triangle(Vec3<S>(w.ahead + S(0.1) * w.dir + S(0.02) * w.side),
+                               Vec3<S>(w.ahead + S(0.1) * w.dir - S(0.02) * w.side),
+                               Vec3<S>(w.ahead + S(0.12) * w.dir)),
+            Status::Ok);
+  ConvexPolytope<S> cube = w.cube;  // 0.15 m further along v_b, inflated by a 1 cm margin
+  for (std::size_t i = 0; i < cube.n; ++i) cube.v[i] += S(0.15) * w.dir;
+  ASSERT_EQ(w.all.add_convex(cube, S(0.01)), Status::Ok);
+  constexpr int kRuns = 3 * 2 * 2 * 2 * 2 + 3 * 5 + 4;
+  static SearchRun<S> runs[kRuns];
+  int n_runs = 0;
+  GjkCollider<S> collider{&w.all};
+  const std::size_t n = allocations_of([&] {
+    // Every method x narrow phase x exact_per_link x warm start x braking mode.
+    for (int m = 0; m < 3; ++m)
+      for (int np = 0; np < 2; ++np)
+        for (int epl = 0; epl < 2; ++epl)
+          for (int warm = 0; warm < 2; ++warm)
+            for (int br = 0; br < 2; ++br) {
+              SearchConfig<S> cfg;
+              cfg.method = static_cast<ZoneMethod>(m);
+              cfg.narrow = np ? NarrowPhase::ClosedForm : NarrowPhase::Gjk;
+              cfg.exact_per_link = epl != 0;
+              cfg.warm_start = warm != 0;
+              if (br) cfg.braking = adaptive;
+              runs[n_runs++] = {delta_search(w.chain, w.q, w.qd, w.all, cfg), 0};
+            }
+    // Every obstacle kind alone, with every method (GJK on its support mapping).
+    for (int m = 0; m < 3; ++m)
+      for (int k = 0; k < 5; ++k) {
+        SearchConfig<S> cfg;
+        cfg.method = static_cast<ZoneMethod>(m);
+        runs[n_runs++] = {delta_search(w.chain, w.q, w.qd, w.set_of_kind[k], cfg), 0};
+      }
+    // A thick tip link (beta* in (0, 1), eq. 17), no separation pass, and the custom predicate.
+    SearchConfig<S> cfg;
+    w.chain.clearance[w.n_links - 1] = S(0.05);
+    runs[n_runs++] = {delta_search(w.chain, w.q, w.qd, w.all, cfg), 0};
+    cfg.narrow = NarrowPhase::ClosedForm;
+    runs[n_runs++] = {delta_search(w.chain, w.q, w.qd, w.all, cfg), 0};
+    w.chain.clearance[w.n_links - 1] = S(0);
+    cfg.compute_separation = false;
+    runs[n_runs++] = {delta_search(w.chain, w.q, w.qd, w.all, cfg), 0};
+    runs[n_runs++] = {delta_search_with(w.chain, w.q, w.qd, w.all, SearchConfig<S>{}, collider), 0};
+  });
+  EXPECT_EQ(n, 0u);
+  ASSERT_EQ(n_runs, kRuns);
+  for (int i = 0; i < kRuns; ++i) {
+    const DeltaResult<S>& r = runs[i].r;
+    EXPECT_EQ(r.status, Status::Ok) << "run " << i;
+    EXPECT_TRUE(in_open_unit(r.delta)) << "run " << i << ": delta " << r.delta;
+    EXPECT_GT(r.iterations, 0u) << "run " << i;  // the bisection ran
+    EXPECT_EQ(r.limiting_link, int(w.n_links) - 1) << "run " << i;
+    EXPECT_EQ(r.limiting_obstacle, runs[i].expect_obstacle) << "run " << i;
+    EXPECT_GT(r.support_calls, 0u) << "run " << i;  // narrow phase (or separation pass) ran
+  }
+  // The separation pass ran (default compute_separation) and is a small positive gap.
+  EXPECT_GT(runs[0].r.separation, S(0));
+  EXPECT_LT(runs[0].r.separation, S(0.01));
 }
 
 }  // namespace
