@@ -19,8 +19,28 @@
 
 namespace ref {
 
+// Support value h(u) = max over the shape of u.x, from each shape's definition by brute force (a
+// maximum over its defining points plus its radius for unit u), never the shapes' own support():
+// the reference must not share code with what it checks. Point p; sphere c + r; capsule the
+// better end plus r; triangle and polytope the best vertex (every vertex, in order); zone
+// conv(B_a U B_b): the better of its two balls.
 inline double h(const zoo::Shape<double>& x, const V& u) {
-  return zoo::visit(x, [&](const auto& s) { return u.dot(s.support(u)); });
+  const double len = u.norm();
+  auto ball = [&](const V& c, double r) { return u.dot(c) + r * len; };
+  switch (x.kind) {
+    case zoo::Kind::Point: return u.dot(x.p.p);
+    case zoo::Kind::Sphere: return ball(x.s.c, x.s.r);
+    case zoo::Kind::Capsule: return std::max(ball(x.c.a, x.c.r), ball(x.c.b, x.c.r));
+    case zoo::Kind::Triangle:
+      return std::max(u.dot(x.t.v[0]), std::max(u.dot(x.t.v[1]), u.dot(x.t.v[2])));
+    case zoo::Kind::Polytope: {
+      double m = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < x.poly.n; ++i) m = std::max(m, u.dot(x.poly.v[i]));
+      return m;
+    }
+    case zoo::Kind::Zone: break;
+  }
+  return std::max(ball(x.z.o_a, x.z.R_a), ball(x.z.o_b, x.z.R_b));
 }
 inline V center(const zoo::Shape<double>& x) {
   return zoo::visit(x, [&](const auto& s) { return V(s.center()); });

@@ -1,5 +1,5 @@
-// Wire-model velocities against central finite differences of the FK positions, the Jacobian
-// accessor against the velocities, and float against double.
+// Wire-model velocities and the Jacobian accessor, each against central finite differences of the
+// FK positions, and float against double.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,25 +46,44 @@ TEST(KinematicsVelocity, MatchesCentralFiniteDifferences) {
   }
 }
 
-TEST(KinematicsVelocity, BaseOriginIsStillAndJacobianReproducesVelocity) {
+TEST(KinematicsVelocity, BaseOriginIsStillAndJacobianMatchesFiniteDifferences) {
+  // Column j of the Jacobian of O_k against the central difference of the FK positions along the
+  // joint e_j alone: (O(q + h e_j) - O(q - h e_j)) / 2h. An independent reference: it uses only
+  // wire_model's positions, never its velocities or joint axes. Error: truncation h^2 |d3O| / 6
+  // (~1e-12 m/rad for a 2 m reach) plus round-off eps |O| / h (~7e-10 m/rad for |O| <= 3 m), so
+  // 1e-8 m/rad is ~10x above both.
+  constexpr double kH = 1e-6;
+  constexpr double kTol = 1e-8;
   std::mt19937_64 rng(99);
   for (Preset p : kAllPresets) {
     const Chain c = preset(p);
+    double worst = 0.0;
+    int nonzero = 0;
     for (int t = 0; t < 50; ++t) {
       JV q, qd;
       random_state(c, rng, q, qd);
       Wire w;
       ASSERT_EQ(wire_model(c, q, qd, w), Status::Ok);
       EXPECT_EQ(w.velocity[0], Vec3<double>::Zero());
-      for (std::size_t k = 0; k < w.n_frames; ++k) {
-        Vec3<double> v = Vec3<double>::Zero();
-        for (std::size_t j = 0; j < c.n_joints; ++j) v += w.jacobian(k, j) * qd[Eigen::Index(j)];
-        EXPECT_LE((v - w.velocity[k]).norm(), 1e-12 * (1.0 + v.norm()));
+      for (std::size_t j = 0; j < c.n_joints; ++j) {
+        JV e = JV::Zero();
+        e[Eigen::Index(j)] = kH;
+        const Wire wp = fk(c, q + e);
+        const Wire wm = fk(c, q - e);
+        for (std::size_t k = 0; k < w.n_frames; ++k) {
+          const Vec3<double> fd = (wp.origin[k] - wm.origin[k]) / (2 * kH);
+          const double err = (w.jacobian(k, j) - fd).norm();
+          worst = std::max(worst, err);
+          ASSERT_LE(err, kTol) << preset_name(p) << " O" << k << " joint " << j;
+          nonzero += fd.norm() > 1e-3;
+        }
       }
       // Joints beyond O_k do not move it.
       EXPECT_EQ(w.jacobian(1, 1), Vec3<double>::Zero());
       EXPECT_EQ(w.jacobian(0, 0), Vec3<double>::Zero());
     }
+    EXPECT_GT(nonzero, 50 * int(c.n_joints));  // most columns are non-trivial: not vacuous
+    std::printf("[measured] %s: max |Jacobian column - FD| = %.3g m/rad\n", preset_name(p), worst);
   }
 }
 

@@ -77,8 +77,8 @@ TEST(DeltaSearch, HumanNearScalesAndTouches) {
   // At delta the zone almost touches: the gap is at most one bisection cell of zone growth.
   EXPECT_LE(r.separation, 2.0 * cfg.tolerance * Tb * s.vmax() + 1e-9);
   // delta is verified free, delta + tolerance collides (optimality of bisection).
-  EXPECT_FALSE(analytic_collides_at(s.chain, s.q, s.qd, *set, cfg, r.delta));
-  EXPECT_TRUE(analytic_collides_at(s.chain, s.q, s.qd, *set, cfg, std::fmin(1.0, r.delta + cfg.tolerance)));
+  EXPECT_TRUE(ref_free_at(s.chain, s.q, s.qd, *set, cfg, r.delta));
+  EXPECT_TRUE(ref_collides_at(s.chain, s.q, s.qd, *set, cfg, std::fmin(1.0, r.delta + cfg.tolerance)));
 }
 
 TEST(DeltaSearch, VerifiedAndOptimalOnRandomScenes) {
@@ -107,10 +107,10 @@ TEST(DeltaSearch, VerifiedAndOptimalOnRandomScenes) {
     ASSERT_GE(r.delta, 0.0);
     ASSERT_LE(r.delta, 1.0);
     if (r.delta > 0) {
-      EXPECT_FALSE(analytic_collides_at(chain, q, qd, *set, cfg, r.delta)) << trial;
+      EXPECT_TRUE(ref_free_at(chain, q, qd, *set, cfg, r.delta)) << trial;
     }
     if (r.delta < 1) {
-      EXPECT_TRUE(analytic_collides_at(chain, q, qd, *set, cfg, std::fmin(1.0, r.delta + cfg.tolerance)))
+      EXPECT_TRUE(ref_collides_at(chain, q, qd, *set, cfg, std::fmin(1.0, r.delta + cfg.tolerance)))
           << trial;
     }
     if (r.delta > 0 && r.delta < 1) ++scaled;
@@ -308,7 +308,7 @@ TEST(DeltaSearch, AdaptiveBrakingPredicateIsMonotone) {
     ASSERT_EQ(set->add_point(s.ahead_of_tip(t)), Status::Ok);
     bool collided = false;
     for (int k = 1; k <= 200; ++k) {  // once colliding, colliding for every larger delta
-      const bool c = analytic_collides_at(s.chain, s.q, s.qd, *set, cfg, D(k) / 200);
+      const bool c = ref_cone_gap(s.chain, s.q, s.qd, *set, cfg, D(k) / 200) <= 0;
       if (collided) {
         EXPECT_TRUE(c) << t << " " << k;
       }
@@ -316,9 +316,9 @@ TEST(DeltaSearch, AdaptiveBrakingPredicateIsMonotone) {
     }
     const auto r = delta_search(s.chain, s.q, s.qd, *set, cfg);
     ASSERT_EQ(r.status, Status::Ok);
-    EXPECT_FALSE(analytic_collides_at(s.chain, s.q, s.qd, *set, cfg, r.delta));
+    EXPECT_TRUE(ref_free_at(s.chain, s.q, s.qd, *set, cfg, r.delta));
     if (r.delta < 1) {
-      EXPECT_TRUE(analytic_collides_at(s.chain, s.q, s.qd, *set, cfg, r.delta + cfg.tolerance));
+      EXPECT_TRUE(ref_collides_at(s.chain, s.q, s.qd, *set, cfg, r.delta + cfg.tolerance));
     }
     // Adaptive T_b <= constant worst case here, so it never scales more.
     const auto rc = delta_search(s.chain, s.q, s.qd, *set, config<D>());
@@ -343,7 +343,7 @@ TEST(DeltaSearch, SharedUpperBoundGivesSameDeltaWithLessWork) {
     ASSERT_EQ(b.status, Status::Ok);
     calls_exact += a.support_calls;
     calls_shared += b.support_calls;
-    EXPECT_FALSE(analytic_collides_at(s.chain, s.q, s.qd, *set, c2, b.delta));
+    EXPECT_TRUE(ref_free_at(s.chain, s.q, s.qd, *set, c2, b.delta));
     EXPECT_NEAR(a.delta, b.delta, c1.tolerance);
     for (std::size_t i = 0; i < b.n_links; ++i) EXPECT_GE(b.per_link_delta[i], b.delta);
   }
@@ -407,7 +407,7 @@ TEST(DeltaSearch, FloatAgreesWithDouble) {
     if (gap <= 2e-3) ++agree;
     // The float answer, re-checked in double against the double obstacles, is collision-free:
     // float inflates by its touch tolerance 1e-5 m, far above float's FK rounding (~1e-7 m).
-    EXPECT_FALSE(analytic_collides_at(cd, qd_, vd_, *sd, config<double>(), double(rf.delta))) << trial;
+    EXPECT_TRUE(ref_free_at(cd, qd_, vd_, *sd, config<double>(), double(rf.delta))) << trial;
   }
   // Documented bound (docs/wcet.md, float section): |delta_f - delta_d| <= 2 tol except where the
   // zone boundary grows tangentially to the obstacle (e.g. near a link's resting apex), where the

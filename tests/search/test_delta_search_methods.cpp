@@ -56,7 +56,7 @@ struct RandomScene {
 TEST(DeltaSearchMethods, ExactIsBetweenAnalyticAndTheClosedFormOptimum) {
   std::mt19937 rng(31);
   int strictly_better = 0, scaled = 0;
-  double worst_gap = 0;
+  double worst_gap = 0, worst_residual = 0;
   for (int trial = 0; trial < 150; ++trial) {
     RandomScene s(rng, true);
     const auto ca = config<D>(ZoneMethod::Analytic);
@@ -78,18 +78,40 @@ TEST(DeltaSearchMethods, ExactIsBetweenAnalyticAndTheClosedFormOptimum) {
     obs.n_points = s.n_points;
     const auto cf = closed_form_delta(links, n, static_cast<const D*>(nullptr), obs, law);
     ASSERT_EQ(cf.status, Status::Ok);
-    EXPECT_LE(e.delta, cf.delta_upper + 1e-6) << trial;
-    EXPECT_LE(a.delta, cf.delta_upper + 1e-6) << trial;
+    // The obstacle inflation T only lowers delta; 1e-9: rounding of the two computations.
+    EXPECT_LE(e.delta, cf.delta_upper + 1e-9) << trial;
+    EXPECT_LE(a.delta, cf.delta_upper + 1e-9) << trial;
+    // Lower end: every piece lies within e = T_b |v_b - v_a| / (4K) of the exact DZ
+    // (zone_policies.hpp, delta <= 1), and a GJK collision answer means a distance <= T to the
+    // point inflated by T, so a collision at delta puts the exact DZ within e + 2T of the point:
+    // the exact method's first colliding delta is >= the closed-form threshold for balls of
+    // radius e + 2T, and its answer at most one bisection cell 2^-steps below that.
+    double e_res = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      e_res = std::fmax(e_res, ce.braking.Tb * (links[i].v_b - links[i].v_a).norm() / (4.0 * kExactPieces));
+    Sphere<D> balls[8];
+    for (std::size_t j = 0; j < s.n_points; ++j)
+      balls[j] = Sphere<D>{s.points[j], e_res + 2 * gjk_touch_tolerance<D>()};
+    ClosedFormObstacles<D> inflated;
+    inflated.spheres = balls;
+    inflated.n_spheres = s.n_points;
+    const auto cfe = closed_form_delta(links, n, static_cast<const D*>(nullptr), inflated, law);
+    ASSERT_EQ(cfe.status, Status::Ok);
+    const double cell = std::ldexp(1.0, -int(bisection_steps(ce.tolerance)));
+    EXPECT_GE(e.delta, cfe.delta - cell - 1e-12) << trial;
+    worst_residual = std::fmax(worst_residual, cf.delta - cfe.delta);
     if (e.delta > a.delta) ++strictly_better;
     if (cf.delta < 1) ++scaled;
     worst_gap = std::fmax(worst_gap, cf.delta - e.delta);
   }
   EXPECT_GT(scaled, 20);
   EXPECT_GT(strictly_better, 0);  // the non-convex zone does gain somewhere
-  // Residual of K = 32 pieces plus one bisection cell (documented in zone_policies.hpp).
-  EXPECT_LE(worst_gap, 0.05);
-  std::printf("exact method: worst (closed form - exact) = %.4g, better than analytic in %d\n",
-              worst_gap, strictly_better);
+  // The per-scene lower end above, over all scenes: one bisection cell plus the largest delta
+  // cost of the piece residual.
+  const double cell = std::ldexp(1.0, -int(bisection_steps(1e-3)));
+  EXPECT_LE(worst_gap, cell + worst_residual + 1e-12);
+  std::printf("exact method: worst (closed form - exact) = %.4g (bound: cell %.4g + residual %.4g),"
+              " better than analytic in %d\n", worst_gap, cell, worst_residual, strictly_better);
 }
 
 TEST(DeltaSearchMethods, SampledHullIsMoreConservativeAndVerified) {
@@ -104,19 +126,21 @@ TEST(DeltaSearchMethods, SampledHullIsMoreConservativeAndVerified) {
     ASSERT_EQ(h.status, Status::Ok);
     // The circumscribed hull contains the round cone.
     EXPECT_LE(h.delta, a.delta + ca.tolerance) << trial;
-    // Re-check: the sampled hulls at delta are free of every obstacle.
-    if (h.delta > 0) {
+    // Independent re-check (test_delta_search_util.hpp reference, no GJK): the hull contains the
+    // round cone, so the cone at delta is free; the hull at the next cell collides and lies within
+    // (rho - 1) R_max of the cone (sampled_hull.hpp, worst-case rho of the 200-vertex hull), so
+    // the cone there is within that + T of an obstacle.
+    EXPECT_TRUE(ref_free_at(s.chain, s.q, s.qd, *s.set, cs, h.delta)) << trial;
+    if (h.delta < 1) {
+      const D hi = std::fmin(1.0, h.delta + std::ldexp(1.0, -int(bisection_steps(cs.tolerance))));
       LinkState<D> links[kMaxJoints + 1];
       const std::size_t n = links_of(s.chain, s.q, s.qd, links);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (links[i].v_a.isZero(0) && links[i].v_b.isZero(0)) continue;
-        DangerZone<D> z;
-        ASSERT_EQ(make_danger_zone(links[i], cs.braking.Tb, h.delta, z), Status::Ok);
-        SampledHull200<D> hull;
-        ASSERT_EQ(hull.build(z), Status::Ok);
-        for (std::size_t j = 0; j < s.set->size(); ++j)
-          EXPECT_FALSE(gjk_intersect<D>(hull, ObstacleView<D>{s.set.get(), j}).collides()) << trial;
-      }
+      D R_max = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        R_max = std::fmax(R_max, 0.5 * hi * cs.braking.Tb * std::fmax(links[i].v_a.norm(), links[i].v_b.norm()));
+      const D bound = (SampledHull200<D>::worst_case_rho() - 1) * R_max * (1 + 1e-9) +
+                      gjk_touch_tolerance<D>() + 1e-12;
+      EXPECT_LE(ref_cone_gap(s.chain, s.q, s.qd, *s.set, cs, hi), bound) << trial;
     }
     if (h.delta > 0 && h.delta < 1) ++scaled;
   }
@@ -141,17 +165,38 @@ TEST(DeltaSearchMethods, AllMethodsAgreeOnTheEasyCases) {
   }
 }
 
-TEST(DeltaSearchMethods, FloatInstantiationsWork) {
+TEST(DeltaSearchMethods, FloatInstantiationsAgreeWithDoubleAndAreVerified) {
   const auto chain = comau<float>();
+  const auto chain_d = comau<double>();
   JV<float> q, qd;
   nominal_state(q, qd);
+  JV<double> q_d, qd_d;
+  nominal_state(q_d, qd_d);
   auto set = std::make_unique<ObstacleSet<float>>(gjk_touch_tolerance<float>());
-  ASSERT_EQ(set->add_capsule({0.6f, 0.2f, 0.0f}, {0.6f, 0.2f, 1.8f}, 0.2f, 0.05f), Status::Ok);
+  auto set_d = std::make_unique<ObstacleSet<double>>(gjk_touch_tolerance<double>());
+  // A point on the tip's path at t = T_b / 2 (delta ~ 1/2 for the analytic zone), float-exact.
+  LinkState<double> links[kMaxJoints + 1];
+  const std::size_t n = links_of(chain_d, q_d, qd_d, links);
+  const Vec3<float> p = Vec3<double>(links[n - 1].r_b + 0.5 * 0.2823 * links[n - 1].v_b).cast<float>();
+  ASSERT_EQ(set->add_point(p), Status::Ok);
+  ASSERT_EQ(set_d->add_point(p.cast<double>()), Status::Ok);
   for (ZoneMethod m : {ZoneMethod::Analytic, ZoneMethod::Sampled, ZoneMethod::Exact}) {
     const auto r = delta_search(chain, q, qd, *set, config<float>(m));
-    EXPECT_EQ(r.status, Status::Ok);
-    EXPECT_GE(r.delta, 0.0f);
-    EXPECT_LE(r.delta, 1.0f);
+    const auto rd = delta_search(chain_d, q_d, qd_d, *set_d, config<double>(m));
+    ASSERT_EQ(r.status, Status::Ok);
+    ASSERT_EQ(rd.status, Status::Ok);
+    EXPECT_GT(r.delta, 0.0f);
+    EXPECT_LT(r.delta, 1.0f);
+    // docs/wcet.md (float): |delta_f - delta_d| <= 2 tol away from tangential growth.
+    EXPECT_NEAR(double(r.delta), rd.delta, 2e-3) << int(m);
+    // The float answer is free in the double reference: the round cone for Analytic and Sampled
+    // (their zones contain it), the exact DZ for Exact (its pieces lie inside the cone); float
+    // inflates by 3e-5 m, far above its FK rounding (~1e-7 m).
+    const double T = gjk_touch_tolerance<double>() + 1e-12;
+    const double gap = m == ZoneMethod::Exact
+        ? ref_min_gap(chain_d, q_d, qd_d, *set_d, config<double>(m), double(r.delta), exact_dz_pair_gap)
+        : ref_cone_gap(chain_d, q_d, qd_d, *set_d, config<double>(m), double(r.delta));
+    EXPECT_GE(gap, -T) << int(m);
   }
 }
 

@@ -128,7 +128,7 @@ TEST(SweptDistance, DeltaSearchClosedFormMatchesGjkAndIsVerified) {
       EXPECT_NEAR(rc.delta, rg.delta, cg.tolerance) << trial;
       EXPECT_LE(rc.delta, rg.delta + 1e-12 + cg.tolerance);
       if (m == ZoneMethod::Analytic && rc.delta > 0) {
-        EXPECT_FALSE(analytic_collides_at(chain, q, qd, *set, cg, rc.delta)) << trial;  // GJK re-check
+        EXPECT_TRUE(ref_free_at(chain, q, qd, *set, cg, rc.delta)) << trial;  // reference re-check
       }
       if (rc.delta > 0 && rc.delta < 1) ++scaled;
       EXPECT_NEAR(rc.separation, rg.separation, 1e-5) << trial;
