@@ -3,6 +3,7 @@
 // Tb = 0.2823 s). Shared by the test (test_table3.cpp) and the tool (table3_study.cpp).
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -25,6 +26,7 @@ struct Table3 {
   double sigma_b[kComauLinks]{};   // same for the circumscribed SampledHull200 (mesh volume)
   double sigma_c[kComauLinks]{};   // same for the conservative exact mesh (c)
   double median_a[kComauLinks]{};
+  double se_a[kComauLinks]{};      // standard error of sigma_a: sample std / sqrt(n_used)
   double frac_over_10pct[kComauLinks]{};  // share of states with (a) error > 10 %
   double max_a[kComauLinks]{};
   double min_a[kComauLinks]{};
@@ -101,6 +103,11 @@ inline Table3 comau_table3(long n_states, std::uint64_t seed, bool meshes) {
     t.sigma_a[i] /= n;
     t.sigma_b[i] /= n;
     t.sigma_c[i] /= n;
+    if (rel[i].size() > 1) {
+      double ss = 0;
+      for (double r : rel[i]) ss += (r - t.sigma_a[i]) * (r - t.sigma_a[i]);
+      t.se_a[i] = std::sqrt(ss / static_cast<double>(rel[i].size() - 1)) / std::sqrt(n);
+    }
     if (!rel[i].empty()) {
       std::sort(rel[i].begin(), rel[i].end());
       t.median_a[i] = rel[i][rel[i].size() / 2];

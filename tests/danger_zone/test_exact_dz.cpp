@@ -100,7 +100,14 @@ TEST(ExactDz, ZeroVelocityIsTheSegment) {
   dz::DzDistance<double> d;
   ASSERT_EQ(dz::exact_dz_distance(c.link, c.Tb, c.delta, V3(0.5, 0.3, 0.4), d), dz::Status::Ok);
   EXPECT_NEAR(d.upper, 0.5, 1e-12);
-  EXPECT_NEAR(d.lower, 0.5, 1e-3);
+  // The truth is 0.5: lower never above it, and below it by at most the Piyavskii bracket of a
+  // refined cell, lip h / 2 with h = 1 / (kDzDistanceCells kDzDistanceRefine) (dz_exact.hpp).
+  dz::ExactDz<double> e;
+  ASSERT_EQ(dz::make_exact_dz(c.link, c.Tb, c.delta, e), dz::Status::Ok);
+  const double h = 1.0 / double(dz::kDzDistanceCells * dz::kDzDistanceRefine);
+  EXPECT_LE(d.lower, 0.5);
+  EXPECT_LE(d.lower, d.upper);
+  EXPECT_GE(d.lower, 0.5 - 0.5 * e.lipschitz() * h - 1e-15);
   ASSERT_EQ(dz::exact_dz_distance(c.link, c.Tb, c.delta, V3(2, 0, 0), d), dz::Status::Ok);
   EXPECT_NEAR(d.upper, 1.0, 1e-12);
 }

@@ -102,6 +102,7 @@ TEST(ExactMesh, ContainsTheExactZoneAndStaysWithinItsBound) {
 TEST(ExactMesh, FarPointsAreOutside) {
   std::mt19937_64 g(32);
   Mesh m;
+  int checked = 0;
   for (int i = 0; i < dzt::scaled(500); ++i) {
     const dzt::Case c = dzt::random_case(g);
     dz::DangerZone<double> z;
@@ -115,9 +116,14 @@ TEST(ExactMesh, FarPointsAreOutside) {
       ASSERT_EQ(dz::exact_dz_distance(e, p, d), dz::Status::Ok);
       if (d.lower > 2 * m.outward_bound() + 1e-6) {
         EXPECT_LT(dzt::winding_number(m, p), 0.5) << i;
+        ++checked;
       }
     }
   }
+  // The check must fire: the points are drawn in a ball around the zone, most of them outside
+  // (measured: 4754 of 5000 in Release); at least half must be checked.
+  std::printf("  %d of %d points beyond 2 outward_bound checked\n", checked, 10 * dzt::scaled(500));
+  EXPECT_GT(checked, 10 * dzt::scaled(500) / 2);
 }
 
 TEST(ExactMesh, ZeroVelocityCollapsesOntoTheSegment) {

@@ -90,11 +90,28 @@ TEST(Volume, ComauTable3) {
   EXPECT_LT(t.max_a[4], 1e-6);
   EXPECT_GT(t.min_a[0], -1e-6);
   EXPECT_GT(t.min_a[4], -1e-6);
-  // The other links do have some (non-convex zones), bounded by tens of percent on average.
-  for (int i : {1, 2, 3, 5}) {
-    EXPECT_GT(t.sigma_a[i], 1e-4) << i;
-    EXPECT_LT(t.sigma_a[i], 0.3) << i;
+  // The paper's Table III (percent, printed to 0.1: +-0.05 rounding) against our mean, whose
+  // Monte-Carlo standard error SE is measured from the sample; 4 SE: a false alarm has
+  // probability ~6e-5 (normal approximation of the mean of n ~ 10^4 states).
+  // Links 3 and 6 reproduce the paper's values.
+  for (int i : {2, 5}) {
+    EXPECT_NEAR(100 * t.sigma_a[i], dzt::kPaperTable3[i], 0.05 + 4 * 100 * t.se_a[i]) << i + 1;
   }
+  // Links 2 and 4 do not: ours are significantly higher (docs/geometry.md section 5: the paper
+  // does not state its qd distribution). Asserted both ways, so a change of either side shows:
+  // significantly above the paper, and equal to docs/geometry.md's 10^5-state figures (10.51 %,
+  // 8.46 %, printed to 0.005) within 4 SE of the difference: the same seed makes these 10^4
+  // states the first tenth of those 10^5, so Var(m_1e4 - m_1e5) = s^2 (1/n - 1/(10 n)).
+  const double documented[2] = {10.51, 8.46};
+  for (int k = 0; k < 2; ++k) {
+    const int i = k == 0 ? 1 : 3;
+    const double se = 100 * t.se_a[i] * std::sqrt(1.0 - 0.1);
+    EXPECT_GT(100 * t.sigma_a[i], dzt::kPaperTable3[i] + 0.05 + 4 * se) << i + 1;
+    EXPECT_NEAR(100 * t.sigma_a[i], documented[k], 0.005 + 4 * se) << i + 1;
+  }
+  for (int i = 0; i < dzt::kComauLinks; ++i)
+    std::printf("link %d: sigma %.3f %% +- %.3f %% (1 SE), paper %.1f %%\n", i + 1,
+                100 * t.sigma_a[i], 100 * t.se_a[i], dzt::kPaperTable3[i]);
   EXPECT_GE(t.min_b_minus_a, -1e-12);
   EXPECT_GE(t.min_c_minus_exact, -1e-12);
 }

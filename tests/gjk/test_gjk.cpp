@@ -120,20 +120,27 @@ TEST(Gjk, DangerZoneVsPointAndCapsule) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 2.0);
   int sep = 0, col = 0;
+  double worst = 0;
   for (int i = 0; i < 2000; ++i) {
     const Capsule<double> c{draw3(u, rng), draw3(u, rng), 0.05};
     const double sd = ref::signed_dist(z, ref::ssv(c));
     const auto r = dz::gjk_distance<double>(z, c);
     if (sd > 1e-7) {
       ASSERT_EQ(r.status, GjkStatus::Separated) << i;
-      EXPECT_NEAR(r.distance, sd, 1e-6) << i;  // stall on the curved mantle: see docs/gjk.md
-      EXPECT_LE(r.lower_bound, sd + 1e-9) << i;
+      // docs/gjk.md contract: distance - lower_bound <= T/2 + rel distance (rel = 1e-7), and
+      // lower_bound <= sd <= distance; 1e-12: the reference's own golden-section precision.
+      const double band = 0.5 * kT + dz::gjk_rel_tolerance<double>() * r.distance + 1e-12;
+      EXPECT_LE(r.lower_bound, sd + 1e-12) << i;
+      EXPECT_GE(r.distance, sd - 1e-12) << i;
+      EXPECT_LE(r.distance - r.lower_bound, band) << i;
+      worst = std::fmax(worst, std::fabs(r.distance - sd));
       ++sep;
     } else if (sd < -kT) {
       EXPECT_TRUE(r.collides()) << i;
       ++col;
     }
   }
+  std::printf("zone vs capsule: worst |distance - exact| = %.3g m over %d separated pairs\n", worst, sep);
   EXPECT_GT(sep, 200);
   EXPECT_GT(col, 200);
 }

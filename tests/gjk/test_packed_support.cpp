@@ -152,13 +152,17 @@ static_assert(dz::gjk_detail::is_vertex_list<double, dz::SampledHull200<double>>
 static_assert(!dz::gjk_detail::is_vertex_list<double, OwnSupportOnly<dz::ConvexPolytope<double>>>::value, "own path");
 static_assert(!dz::gjk_detail::is_vertex_list<double, dz::ConvexPolytope<float>>::value, "scalar mismatch");
 
-// Two GJK runs that must be the same iteration: same answer, same work, same bound.
+// Two GJK runs that must be the same iteration: same answer, work, bounds, witnesses and axis.
 template <class R>
 void expect_same_run(const R& a, const R& b) {
   ASSERT_EQ(a.status, b.status);
   ASSERT_EQ(a.iterations, b.iterations);
   ASSERT_EQ(a.support_calls, b.support_calls);
   ASSERT_EQ(a.lower_bound, b.lower_bound);
+  ASSERT_EQ(a.distance, b.distance);
+  ASSERT_EQ(a.witness_a, b.witness_a);
+  ASSERT_EQ(a.witness_b, b.witness_b);
+  ASSERT_EQ(a.axis, b.axis);
 }
 
 template <class S>
@@ -183,8 +187,6 @@ void gjk_identical() {
     const auto e = dz::gjk_distance<S>(z, p);
     const auto f = dz::gjk_distance<S>(z, q);
     expect_same_run(e, f);
-    ASSERT_EQ(e.distance, f.distance);
-    ASSERT_EQ(e.witness_b, f.witness_b);
     collide += a.collides() ? 1u : 0u;
     // Sampled hull as the vertex-list shape on the other side.
     dz::SampledHull200<S> h;

@@ -87,7 +87,10 @@ int run_case(const Case<S>& cs, const char* what, double value, int& accepted) {
     balls.push_back({Vec3<L>(L(cs.p[0]), L(cs.p[1]), L(cs.p[2])), L(cs.margin_p)});
   if (s2 == Status::Ok)
     balls.push_back({Vec3<L>(L(cs.c[0]), L(cs.c[1]), L(cs.c[2])), L(cs.radius) + L(cs.margin_s)});
-  const L tol = L(4) * L(gjk_touch_tolerance<S>());
+  // The set inflates by T and GJK's Separated allows an overlap of at most T with the inflated
+  // shape (gjk.hpp), so the exact answer does not penetrate at all; what remains is the rounding
+  // of the search's S-valued zone and obstacle (a few ulps of coordinates <= kMaxZoneExtent).
+  const L tol = L(16) * L(eps<S>()) * L(1 + kMaxZoneExtent);
   const ZoneMethod methods[3] = {ZoneMethod::Analytic, ZoneMethod::Exact, ZoneMethod::Sampled};
   for (int mi = 0; mi < 4; ++mi) {
     SearchConfig<S> cfg = cs.cfg;

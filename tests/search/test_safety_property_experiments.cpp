@@ -37,6 +37,7 @@ void trapezoid(double tau, double& sigma, double& rate) {
 
 struct Trace {
   double min_delta = 2, max_delta = -1, min_sep_free = 1e9, max_sep_scaled = -1;
+  double max_sep_excess = -1e9;  // max over scaled steps of separation - its derived bound
   int steps_scaled = 0, steps_stopped = 0, steps_one = 0, errors = 0;
   double finish_time = -1;
   bool recovered_after_stop = false;
@@ -81,6 +82,17 @@ Trace run(F human_x, double t_end) {
       if (r.delta > 0 && r.delta < 1) {
         ++tr.steps_scaled;
         tr.max_sep_scaled = std::fmax(tr.max_sep_scaled, r.separation);
+        // delta + one bisection cell collides, i.e. the zone there is within T of the inflated
+        // human (gjk.hpp); a zone support point moves by at most (T_b / 2)(|v| + v.u) <= T_b |v|
+        // per unit delta (eqs. 10-12, constant T_b), so the separation at delta is at most
+        // cell T_b v_max + T, v_max the largest link end speed at qd_n.
+        WireModel<double, kMaxJoints> w;
+        EXPECT_EQ(wire_model(c, q, qd_n, w), Status::Ok);
+        double v_max = 0;
+        for (std::size_t f = 0; f < w.n_frames; ++f) v_max = std::fmax(v_max, w.velocity[f].norm());
+        const double cell = std::ldexp(1.0, -int(bisection_steps(cfg.tolerance)));
+        const double bound = cell * cfg.braking.Tb * v_max + gjk_touch_tolerance<double>();
+        tr.max_sep_excess = std::fmax(tr.max_sep_excess, r.separation - bound);
       }
       if (r.delta <= 0) { ++tr.steps_stopped; stopped_before = true; }
       if (stopped_before && r.delta >= 1) tr.recovered_after_stop = true;
@@ -102,14 +114,15 @@ TEST(PaperExperiments, HumanFarNominalSpeed) {
 
 TEST(PaperExperiments, HumanNearScalesButNeverStops) {
   const Trace tr = run([](double) { return 1.3; }, 30.0);
-  std::printf("exp2: min delta %.4f, scaled steps %d, max separation while scaled %.2e m, "
-              "finish %.2f s\n", tr.min_delta, tr.steps_scaled, tr.max_sep_scaled, tr.finish_time);
+  std::printf("exp2: min delta %.4f, scaled steps %d, max separation while scaled %.2e m (max "
+              "excess over its bound %.2e m), finish %.2f s\n", tr.min_delta, tr.steps_scaled,
+              tr.max_sep_scaled, tr.max_sep_excess, tr.finish_time);
   EXPECT_EQ(tr.errors, 0);
   EXPECT_GT(tr.steps_scaled, 10);
   EXPECT_GT(tr.min_delta, 0.0);       // not forced to stop
   EXPECT_LT(tr.min_delta, 0.9);
   EXPECT_EQ(tr.steps_stopped, 0);
-  EXPECT_LT(tr.max_sep_scaled, 5e-3);  // touching, not penetrating, while delta < 1
+  EXPECT_LE(tr.max_sep_excess, 0.0);  // touching within one bisection cell while delta < 1
   EXPECT_GE(tr.max_sep_scaled, 0.0);
   EXPECT_GT(tr.steps_one, 10);          // nominal speed before and after
   EXPECT_GT(tr.finish_time, kDuration + 0.2);  // slowed down ...
