@@ -31,6 +31,7 @@ TEST(Monotonicity, ShrinkingObstaclesNeverLowersDelta) {
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   int decreases = 0, increases = 0, constrained = 0, cf_decreases = 0;
+  int method_constrained[3] = {0, 0, 0};  // per ZoneMethod: every method is exercised
   const int kTrials = 1500;
   for (int t = 0; t < kTrials; ++t) {
     DhChain<double, kMaxJoints> c = dz_safety_prop::random_chain(rng);
@@ -69,9 +70,6 @@ TEST(Monotonicity, ShrinkingObstaclesNeverLowersDelta) {
     SearchConfig<double> cfg;
     const double m = U(rng);
     cfg.method = m < 0.6 ? ZoneMethod::Analytic : (m < 0.85 ? ZoneMethod::Exact : ZoneMethod::Sampled);
-#if !DZ_HAVE_SAMPLED_HULL
-    if (cfg.method == ZoneMethod::Sampled) cfg.method = ZoneMethod::Analytic;
-#endif
     cfg.compute_separation = false;
     if (U(rng) < 0.5) {
       cfg.braking.mode = BrakingPolicy<double>::Adaptive;
@@ -87,6 +85,7 @@ TEST(Monotonicity, ShrinkingObstaclesNeverLowersDelta) {
     ASSERT_EQ(rb.status, Status::Ok);
     ASSERT_EQ(rs.status, Status::Ok);
     if (rb.delta < 1) ++constrained;
+    if (rb.delta > 0 && rb.delta < 1) ++method_constrained[int(cfg.method)];
     if (rs.delta < rb.delta) {
       ++decreases;
       std::printf("trial %d: delta %.6f -> %.6f after shrinking\n", t, rb.delta, rs.delta);
@@ -120,6 +119,9 @@ TEST(Monotonicity, ShrinkingObstaclesNeverLowersDelta) {
   EXPECT_EQ(cf_decreases, 0);
   EXPECT_GT(constrained, kTrials / 5);
   EXPECT_GT(increases, kTrials / 10);
+  std::printf("constrained per method (analytic, sampled, exact): %d %d %d\n",
+              method_constrained[0], method_constrained[1], method_constrained[2]);
+  for (int m : method_constrained) EXPECT_GT(m, kTrials / 50);
 }
 
 }  // namespace
