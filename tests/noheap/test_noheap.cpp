@@ -295,7 +295,14 @@ TYPED_TEST(NoHeap, PoliciesAndClosedForm) {
   EXPECT_GT(margin, S(0.5));
   EXPECT_GT(tb, adaptive.Tr);
   EXPECT_TRUE(params.valid());
-  EXPECT_GT(margin_p, margin);  // C + Z_d + Z_r >= 0 on top, and T_b(1) with the nominal qd
+  // The parameter set's margin is K (age + T_r + T_b(1)) + C + Z_d + Z_r with T_b(1) the stopping
+  // time at the nominal qd (outside the counted region: only the plumbing is compared here).
+  S tb1 = S(0), ref = S(0);
+  ASSERT_EQ(stopping_time(adaptive, w.qd.data(), 6, tb1), Status::Ok);
+  ASSERT_EQ(human_margin(spec.margin, S(0.03), spec.control_period, spec.braking.Tr, tb1, S(0.8), ref),
+            Status::Ok);
+  EXPECT_EQ(margin_p, ref);
+  EXPECT_GT(margin_p, S(0.318));  // C + Z_d + Z_r = 0.208 + 0.1 + 0.01 alone
   EXPECT_TRUE(c15);  // 0.2823 * 0.5 <= 0.5 * 0.45
   for (const auto& c : cf) {
     EXPECT_EQ(c.status, Status::Ok);
