@@ -15,6 +15,7 @@ const char* check_usage() {
          "       dz check --batch            JSON Lines on stdin -> one JSON line per input line\n"
          "  a bad scenario gives {\"error\": \"field '...': ...\"}: exit 2 for a single file, the\n"
          "  batch goes on. Exit 1 if the search returned a non-ok status (delta = 0).\n"
+         "  Input: at most 1 MiB per file, stdin or batch line.\n"
          "  SCENARIO format: docs/scenario-format.md\n";
 }
 
@@ -55,8 +56,11 @@ int run_check(const std::vector<std::string>& argv) {
   if (a.has("batch")) {
     if (!a.positional.empty()) throw UsageError("check --batch reads stdin and takes no file");
     std::string line;
-    while (std::getline(std::cin, line)) {
-      const std::string out = dump_line(check_line(line));
+    bool too_long = false;
+    while (sim::read_bounded_line(std::cin, line, too_long)) {
+      const sim::Json result = too_long ? sim::error_object(sim::over_input_limit("line is"), nullptr)
+                                        : check_line(line);
+      const std::string out = dump_line(result);
       std::fwrite(out.data(), 1, out.size(), stdout);
       std::fputc('\n', stdout);
       std::fflush(stdout);
@@ -72,7 +76,7 @@ int run_check(const std::vector<std::string>& argv) {
   try {
     std::string text;
     if (path == "-") {
-      text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+      text = sim::read_bounded_stream(std::cin, "stdin is");
     } else {
       text = sim::read_text_file(path);
     }

@@ -22,16 +22,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// double -> S without undefined behaviour: a finite magnitude beyond S's range becomes +-max(S),
+// which lies outside every domain of the core, so the core answers out_of_range (as it does in
+// double for the same value) instead of the value turning into Inf or an input error.
 template <class S>
-S narrow(double x, const std::string& path) {
-  const S v = static_cast<S>(x);
-  if (!std::isfinite(v)) throw InputError(path, "value overflows the scalar type");
-  return v;
+S narrow(double x) {
+  const double m = static_cast<double>(std::numeric_limits<S>::max());
+  return static_cast<S>(std::fmax(-m, std::fmin(m, x)));
 }
 
 template <class S>
-Vec3<S> vec(const std::array<double, 3>& a, const std::string& path) {
-  return Vec3<S>(narrow<S>(a[0], path), narrow<S>(a[1], path), narrow<S>(a[2], path));
+Vec3<S> vec(const std::array<double, 3>& a) {
+  return Vec3<S>(narrow<S>(a[0]), narrow<S>(a[1]), narrow<S>(a[2]));
 }
 
 // JSON number, or null for NaN/Inf (JSON has neither).
@@ -51,53 +53,62 @@ BrakingPolicy<S> braking_policy(const ScenarioSpec& s) {
   BrakingPolicy<S> b;
   if (s.braking.mode == BrakingSpec::Mode::Constant) {
     b.mode = BrakingPolicy<S>::Constant;
-    b.Tb = narrow<S>(s.braking.Tb, "braking.Tb");
+    b.Tb = narrow<S>(s.braking.Tb);
   } else {
     b.mode = BrakingPolicy<S>::Adaptive;
-    b.Tr = narrow<S>(s.braking.Tr, "braking.Tr");
+    b.Tr = narrow<S>(s.braking.Tr);
     b.n_joints = s.braking.qdd_max.size();
     for (std::size_t i = 0; i < b.n_joints && i < kMaxJoints; ++i)
-      b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i], index("braking.qdd_max", i));
+      b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i]);
   }
   return b;
 }
 
+// The first obstacle that ObstacleSet::add_* refused, and its status. A refused obstacle is not an
+// input error: like the core's poisoned set, it makes the whole answer that status with delta = 0,
+// for every method (closed_form included, which validates through the same set).
+struct Refusal {
+  Status status{Status::Ok};
+  int obstacle{-1};  // index into the input obstacles
+};
+
 template <class S>
-void fill_obstacles(const ScenarioSpec& s, ObstacleSet<S>& set) {
+Refusal fill_obstacles(const ScenarioSpec& s, ObstacleSet<S>& set) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const ObstacleSpec& o = s.obstacles[i];
-    const std::string path = index("obstacles", i);
     const int idx = static_cast<int>(i);
     Status st = Status::Ok;
     switch (o.type) {
       case ObstacleSpec::Type::Point:
-        st = set.add_point(vec<S>(o.p, path), S(0), idx);
+        st = set.add_point(vec<S>(o.p), S(0), idx);
         break;
       case ObstacleSpec::Type::Sphere:
-        st = set.add_sphere(vec<S>(o.p, path), narrow<S>(o.r, path), S(0), idx);
+        st = set.add_sphere(vec<S>(o.p), narrow<S>(o.r), S(0), idx);
         break;
       case ObstacleSpec::Type::Capsule:
-        st = set.add_capsule(vec<S>(o.p, path), vec<S>(o.b, path), narrow<S>(o.r, path), S(0), idx);
+        st = set.add_capsule(vec<S>(o.p), vec<S>(o.b), narrow<S>(o.r), S(0), idx);
         break;
       case ObstacleSpec::Type::Convex: {
         std::vector<Vec3<S>> v;
-        for (const auto& p : o.vertices) v.push_back(vec<S>(p, path));
+        for (const auto& p : o.vertices) v.push_back(vec<S>(p));
         st = set.add_convex(v.data(), v.size(), S(0), idx);
         break;
       }
     }
-    if (st != Status::Ok)
-      throw InputError(path, std::string("rejected by the obstacle set: ") + to_string(st));
+    if (st != Status::Ok) return Refusal{st, idx};
   }
+  return Refusal{};
 }
 
 template <class S>
-Json result_json(const ScenarioSpec& s, Status status, S delta, const S* per_link,
+Json result_json(const ScenarioSpec& s, const Refusal& refused, Status computed, S delta, const S* per_link,
                  std::size_t n_links, int limiting_link, int limiting_obstacle,
                  std::uint32_t iterations, std::uint32_t support_calls, Json separation,
                  std::int64_t ns) {
   Json out = Json::object();
   if (!s.id.is_null()) out["id"] = s.id;
+  const Status status = refused.status != Status::Ok ? refused.status : computed;
+  if (refused.status != Status::Ok) out["rejected_obstacle"] = refused.obstacle;
   out["status"] = to_string(status);
   out["method"] = check_method_name(s.method);
   out["scalar"] = s.scalar == ScalarType::Float ? "float" : "double";
@@ -122,9 +133,9 @@ Json run_search_method(const ScenarioSpec& s) {
   const JointVector<S, kMaxJoints> q = to_joint_vector<S>(s.q);
   const JointVector<S, kMaxJoints> qd = to_joint_vector<S>(s.qd_nominal);
   auto set = std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>());
-  fill_obstacles(s, *set);
+  const Refusal refused = fill_obstacles(s, *set);
   SearchConfig<S> cfg;
-  cfg.tolerance = narrow<S>(s.tolerance, "tolerance");
+  cfg.tolerance = narrow<S>(s.tolerance);
   cfg.braking = braking_policy<S>(s);
   cfg.method = s.method == CheckMethod::Sampled ? ZoneMethod::Sampled
                : s.method == CheckMethod::Exact ? ZoneMethod::Exact
@@ -144,7 +155,7 @@ Json run_search_method(const ScenarioSpec& s) {
   }
   std::uint32_t calls = r.support_calls;
   if (ccd) calls += ccd->support_calls();  // libccd's support callbacks of the last run
-  return result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
+  return result_json<S>(s, refused, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
                         r.limiting_obstacle, r.iterations, calls, number(r.separation),
                         median(ns));
 }
@@ -159,14 +170,14 @@ Json run_closed_form(const ScenarioSpec& s) {
   std::vector<int> input_index;  // closed-form index (points first, then spheres) -> input index
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Point) {
-      points.push_back(vec<S>(s.obstacles[i].p, index("obstacles", i)));
+      points.push_back(vec<S>(s.obstacles[i].p));
       input_index.push_back(static_cast<int>(i));
     }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Sphere) {
       Sphere<S> sp;
-      sp.c = vec<S>(s.obstacles[i].p, index("obstacles", i));
-      sp.r = narrow<S>(s.obstacles[i].r, index("obstacles", i));
+      sp.c = vec<S>(s.obstacles[i].p);
+      sp.r = narrow<S>(s.obstacles[i].r);
       spheres.push_back(sp);
       input_index.push_back(static_cast<int>(i));
     }
@@ -176,6 +187,9 @@ Json run_closed_form(const ScenarioSpec& s) {
   obs.spheres = spheres.data();
   obs.n_spheres = spheres.size();
   const BrakingPolicy<S> policy = braking_policy<S>(s);
+  // Validated through the search's obstacle set, so that every method refuses the same obstacles.
+  const Refusal refused =
+      fill_obstacles(s, *std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>()));
 
   std::vector<std::int64_t> ns;
   ClosedFormResult<S> r;
@@ -196,9 +210,9 @@ Json run_closed_form(const ScenarioSpec& s) {
   }
   int lim = r.limiting_obstacle;
   if (lim >= 0 && static_cast<std::size_t>(lim) < input_index.size()) lim = input_index[std::size_t(lim)];
-  Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link, lim,
+  Json out = result_json<S>(s, refused, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link, lim,
                             0, 0, Json(nullptr), median(ns));
-  out["delta_upper"] = r.status == Status::Ok ? number(r.delta_upper) : Json(0.0);
+  out["delta_upper"] = out["status"] == "ok" ? number(r.delta_upper) : Json(0.0);
   return out;
 }
 

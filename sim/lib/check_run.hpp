@@ -8,7 +8,8 @@
 
 namespace dz::sim {
 
-// Throws InputError (e.g. an obstacle the safety/ set rejects, a value that overflows float).
+// Throws InputError only for inputs it cannot represent. An obstacle that ObstacleSet::add_*
+// refuses is a result: "status" is that refusal, "rejected_obstacle" its index, delta = 0.
 // A non-Ok safety Status is a result, not an exception: "status" != "ok" and delta = 0.
 Json run_check(const ScenarioSpec& s);
 

@@ -1,8 +1,12 @@
 #include "sim/lib/json_fields.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <functional>
+#include <set>
+#include <system_error>
 
 namespace dz::sim {
 
@@ -41,9 +45,64 @@ std::string index(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
+std::string over_input_limit(const std::string& subject) {
+  return subject + " over the 1 MiB input limit (" + std::to_string(kMaxInputBytes) + " bytes)";
+}
+
+namespace {
+
+// Parser-callback state that refuses a key repeated within one object (nlohmann keeps the last
+// one silently). One frame per open object or array; the frames' current keys and indices give
+// the path of the value being parsed.
+class DuplicateKeyGuard {
+ public:
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    if (event == E::object_start || event == E::array_start || event == E::value) {
+      if (!frames_.empty() && !frames_.back().is_object) ++frames_.back().count;
+      if (event != E::value) frames_.push_back(Frame{event == E::object_start, {}, {}, 0});
+    } else if (event == E::key) {
+      Frame& f = frames_.back();
+      f.key = parsed.get<std::string>();
+      if (!f.keys.insert(f.key).second) throw InputError(path(), "duplicate key");
+    } else {  // object_end, array_end
+      frames_.pop_back();
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool is_object;
+    std::set<std::string> keys;
+    std::string key;    // object: the current key
+    std::size_t count;  // array: elements begun so far
+  };
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) p = f.is_object ? join(p, f.key) : index(p, f.count - 1);
+    return p;
+  }
+  std::vector<Frame> frames_;
+};
+
+const char* file_kind(std::filesystem::file_type t) {
+  using T = std::filesystem::file_type;
+  switch (t) {
+    case T::directory: return "a directory";
+    case T::character: return "a character device";
+    case T::block: return "a block device";
+    case T::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+}  // namespace
+
 Json parse_json_text(const std::string& text) {
   try {
-    return Json::parse(text);
+    DuplicateKeyGuard guard;
+    return Json::parse(text, std::ref(guard));
   } catch (const Json::exception& e) {
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
     std::string msg = e.what();
@@ -56,11 +115,49 @@ Json parse_json_text(const std::string& text) {
 }
 
 std::string read_text_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError("", "cannot read '" + path + "': no such file");
+  const fs::file_type t = st.type();
+  if (t != fs::file_type::regular && t != fs::file_type::fifo)
+    throw InputError("", "'" + path + "' is " + file_kind(t) + ", expected a JSON file");
+  if (t == fs::file_type::regular) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxInputBytes)
+      throw InputError("", over_input_limit("'" + path + "' is " + std::to_string(size) + " bytes,"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("", "cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_bounded_stream(in, "'" + path + "' is");
+}
+
+std::string read_bounded_stream(std::istream& in, const std::string& subject) {
+  std::string text;
+  char buf[4096];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes) throw InputError("", over_input_limit(subject));
+  }
+  return text;
+}
+
+bool read_bounded_line(std::istream& in, std::string& line, bool& too_long) {
+  using Traits = std::istream::traits_type;
+  line.clear();
+  too_long = false;
+  Traits::int_type c = in.get();
+  if (Traits::eq_int_type(c, Traits::eof())) return false;
+  for (; !Traits::eq_int_type(c, Traits::eof()) && Traits::to_char_type(c) != '\n'; c = in.get()) {
+    if (too_long) continue;
+    line.push_back(Traits::to_char_type(c));
+    if (line.size() > kMaxInputBytes) {
+      too_long = true;
+      line.clear();
+      line.shrink_to_fit();
+    }
+  }
+  return true;
 }
 
 void require_object(const Json& v, const std::string& path) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <initializer_list>
+#include <istream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -34,10 +35,23 @@ std::string describe(const Json& v);
 std::string join(const std::string& parent, const std::string& key);
 std::string index(const std::string& path, std::size_t i);
 
-// Parse text as one JSON value; InputError("", "invalid JSON: ...") on syntax errors.
+// Largest input document (a file, stdin, or one --batch line), bytes. The largest valid
+// scenario (kMaxShapes obstacles, kMaxObstacleVertices vertices at 17 digits) is ~150 kB.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 20;  // 1 MiB
+// subject + " over the 1 MiB input limit (1048576 bytes)"; subject: "stdin is", "line is", ...
+std::string over_input_limit(const std::string& subject);
+
+// Parse text as one JSON value; InputError("", "invalid JSON: ...") on syntax errors. A key that
+// appears twice in one object, at any depth, is refused: InputError("a.b[2].k", "duplicate key").
 Json parse_json_text(const std::string& text);
-// Read a whole file; InputError("", "cannot read FILE") if it cannot be opened.
+// Read a whole regular file (or FIFO) of at most kMaxInputBytes. InputError("", ...) if it cannot
+// be opened, is a directory / device / socket (named), or is over the limit.
 std::string read_text_file(const std::string& path);
+// Read `in` to its end, at most kMaxInputBytes (InputError("", over_input_limit(subject)) beyond).
+std::string read_bounded_stream(std::istream& in, const std::string& subject);
+// One line of `in` (without '\n') into `line`; false at end of input. A line longer than
+// kMaxInputBytes is consumed to its end and reported through `too_long` (line is then empty).
+bool read_bounded_line(std::istream& in, std::string& line, bool& too_long);
 
 void require_object(const Json& v, const std::string& path);
 // Reject keys not in `allowed` (typos must not silently fall back to defaults).

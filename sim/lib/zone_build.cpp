@@ -3,6 +3,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "safety/core/capacities.hpp"
 #include "safety/kinematics/wire_model.hpp"
 
 #include "safety/danger_zone/exact_mesh.hpp"
@@ -56,9 +57,16 @@ std::vector<LinkZone> build_zones(const StateSpec& s, ZoneRepr repr) {
   const JointVector<double, kMaxJoints> qd = to_joint_vector<double>(s.qd);
   Status st = check_joint_limits(s.robot.chain, q, qd);
   if (st != Status::Ok) fail("check_joint_limits", st);
+  // The same input domain as `dz check` (docs/safety-domain.md): T_b <= kMaxBrakingTime, frame
+  // origins and speeds within kMaxCoordinate / kMaxLinkSpeed; beyond it, out_of_range (exit 1).
+  if (!(s.Tb <= kMaxBrakingTime))
+    throw std::runtime_error("Tb = " + Json(s.Tb).dump() + " s is outside the core's domain (<= " +
+                             Json(kMaxBrakingTime).dump() + " s): " + to_string(Status::OutOfRange));
   WireModel<double, kMaxJoints> wire;
   st = wire_model(s.robot.chain, q, qd, wire);
   if (st != Status::Ok) fail("wire_model", st);
+  st = wire_in_domain(wire);
+  if (st != Status::Ok) fail("wire_in_domain", st);
   LinkState<double> links[kMaxJoints + 1];
   std::size_t n_links = 0;
   st = link_states(wire, links, n_links);

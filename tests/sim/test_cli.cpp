@@ -312,6 +312,128 @@ TEST(DzCli, NonOkSafetyStatusExits1) {
   EXPECT_NE(r.err.find("non_finite"), std::string::npos) << r.err;
 }
 
+// ---- one input domain, one answer -------------------------------------------------------
+
+std::string json_field(const std::string& line, const std::string& key) {
+  const std::string k = "\"" + key + "\":";
+  const std::size_t p = line.find(k);
+  if (p == std::string::npos) return "<missing>";
+  const std::size_t e = line.find_first_of(",}", p + k.size());
+  return line.substr(p + k.size(), e - p - k.size());
+}
+
+// An obstacle that ObstacleSet::add_* refuses (beyond the coordinate domain of 8 m, radius beyond
+// 2 m, or a float overflow) is a result for every method: status out_of_range, delta 0, exit 1,
+// and the refused obstacle's index; never an input error (exit 2), never an answer without it.
+TEST(DzCli, ObstacleOutsideTheDomainIsOutOfRangeForEveryMethod) {
+  const std::string near = "{\"type\": \"point\", \"p\": [1.05, 0.15, 1.25]}";
+  for (const std::string far : {"{\"type\": \"point\", \"p\": [9, 0, 0]}",
+                                "{\"type\": \"sphere\", \"c\": [1, 0, 1], \"r\": 2.5}",
+                                "{\"type\": \"sphere\", \"c\": [1, 0, -1e39], \"r\": 0.1}"})
+    for (const char* method : {"analytic", "sampled", "sampled_libccd", "exact", "closed_form"})
+      for (const char* scalar : {"double", "float"}) {
+        const std::string text = "{\"robot\": \"comau_smartsix\", \"q\": " + kQ +
+                                 ", \"qd_nominal\": " + kQd +
+                                 ", \"braking\": {\"mode\": \"constant\", \"Tb\": 0.2823}, "
+                                 "\"obstacles\": [" + near + ", " + far + "], \"method\": \"" +
+                                 method + "\", \"scalar\": \"" + scalar + "\"}";
+        const std::string what = std::string(method) + "/" + scalar + " " + far;
+        const DzRun r = dz("check '" + write_file("far_obstacle.json", text) + "'");
+        EXPECT_EQ(r.status, 1) << what << ": " << r.out << r.err;
+        EXPECT_TRUE(r.err.empty()) << what << ": " << r.err;
+        EXPECT_EQ(json_field(r.out, "status"), "\"out_of_range\"") << what << ": " << r.out;
+        EXPECT_EQ(json_field(r.out, "delta"), "0.0") << what << ": " << r.out;
+        EXPECT_EQ(json_field(r.out, "rejected_obstacle"), "1") << what << ": " << r.out;
+        // The same line in batch mode answers identically (in-band, exit 0).
+        const DzRun b = dz("check --batch", text + "\n");
+        EXPECT_EQ(b.status, 0) << what;
+        EXPECT_EQ(json_field(b.out, "status"), "\"out_of_range\"") << what << ": " << b.out;
+      }
+}
+
+// T_b beyond kMaxBrakingTime (10 s): `dz check` answers out_of_range (exit 1), and so does
+// `dz zone` (exit 1, the status named on stderr) instead of drawing a 1e6 s zone. 10 s is inside.
+TEST(DzCli, BrakingTimeHasOneDomainForZoneAndCheck) {
+  for (const std::string tb : {"10.5", "1e6"}) {
+    const std::string st = write_file("long_tb_state.json", state(kQ, kQd, tb));
+    DzRun r = dz("zone '" + st + "' --out '" + (scratch() / "long_tb").string() + "'");
+    EXPECT_EQ(r.status, 1) << tb << ": " << r.out << r.err;
+    EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("Tb"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("out_of_range"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    std::string line = scenario_line("1", kQd);
+    line.replace(line.find("0.2823"), 6, tb);
+    r = dz("check '" + write_file("long_tb_scenario.json", line) + "'");
+    EXPECT_EQ(r.status, 1) << tb << ": " << r.out << r.err;
+    EXPECT_EQ(json_field(r.out, "status"), "\"out_of_range\"") << r.out;
+  }
+  const std::string st = write_file("max_tb_state.json", state(kQ, kQd, "10"));
+  EXPECT_EQ(dz("zone '" + st + "' --repr sampled --out '" + (scratch() / "max_tb").string() + "'").status,
+            0);
+  std::string line = scenario_line("1", kQd);
+  line.replace(line.find("0.2823"), 6, "10");
+  const DzRun r = dz("check '" + write_file("max_tb_scenario.json", line) + "'");
+  EXPECT_EQ(json_field(r.out, "status"), "\"ok\"") << r.out;
+}
+
+// ---- input hygiene -------------------------------------------------------------------------
+
+void expect_one_error_line(const DzRun& r, const std::string& line, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what;
+  EXPECT_EQ(r.err, line) << what;
+}
+
+TEST(DzCli, DuplicateKeysAreInputErrors) {
+  std::string line = scenario_line("1", kQd);
+  line.replace(line.find("\"Tb\""), 4, "\"Tb\": 0.3, \"Tb\"");  // braking.Tb twice
+  DzRun r = dz("check '" + write_file("dup_scenario.json", line) + "'");
+  expect_one_error_line(r, "dz: error: field 'braking.Tb': duplicate key\n", "check braking.Tb");
+  EXPECT_EQ(r.out, "{\"error\":\"field 'braking.Tb': duplicate key\"}\n");
+  line = scenario_line("1", kQd);
+  line.replace(line.find("\"p\""), 3, "\"p\": [9, 9, 9], \"p\"");  // obstacles[0].p twice
+  r = dz("check --batch", line + "\n");
+  EXPECT_EQ(r.out, "{\"error\":\"field 'obstacles[0].p': duplicate key\"}\n");
+  const std::string st = write_file(
+      "dup_state.json", "{\"robot\": \"comau_smartsix\", \"q\": " + kQ + ", \"qd\": " + kQd +
+                            ", \"Tb\": 0.2, \"qd\": " + kQd + "}");
+  r = dz("zone '" + st + "' --out '" + (scratch() / "dup").string() + "'");
+  expect_one_error_line(r, "dz: error: field 'qd': duplicate key\n", "zone qd");
+}
+
+// Input over kMaxInputBytes (1 MiB) gets one error, whether a file, stdin or a batch line (the
+// batch goes on); a directory or a device is refused by name before anything is read.
+TEST(DzCli, OversizedInputsDirectoriesAndDevicesAreRefused) {
+  const std::string big = scenario_line("1", kQd) + std::string((1u << 20) + 1, ' ');
+  const std::string path = write_file("big_scenario.json", big);
+  DzRun r = dz("check '" + path + "'");
+  expect_one_error_line(r, "dz: error: '" + path + "' is " + std::to_string(big.size()) +
+                               " bytes, over the 1 MiB input limit (1048576 bytes)\n", "file");
+  r = dz("check -", big);
+  expect_one_error_line(r, "dz: error: stdin is over the 1 MiB input limit (1048576 bytes)\n",
+                        "stdin");
+  r = dz("check --batch", big + "\n" + scenario_line("2", kQd) + "\n");
+  EXPECT_EQ(r.status, 0);
+  const std::vector<std::string> lines = split_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out.substr(0, 200);
+  EXPECT_EQ(lines[0], "{\"error\":\"line is over the 1 MiB input limit (1048576 bytes)\"}");
+  EXPECT_EQ(json_field(lines[1], "status"), "\"ok\"") << lines[1];
+  const std::string big_state = write_file("big_state.json", state(kQ, kQd, "0.2") + std::string(1u << 20, '\n'));
+  r = dz("zone '" + big_state + "' --out '" + (scratch() / "big").string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("over the 1 MiB input limit"), std::string::npos) << r.err;
+
+  const std::string dir = scratch().string();
+  expect_one_error_line(dz("check '" + dir + "'"),
+                        "dz: error: '" + dir + "' is a directory, expected a JSON file\n", "dir");
+  expect_one_error_line(dz("zone '" + dir + "' --out '" + (scratch() / "d").string() + "'"),
+                        "dz: error: '" + dir + "' is a directory, expected a JSON file\n", "zone dir");
+  expect_one_error_line(dz("check /dev/null"),
+                        "dz: error: '/dev/null' is a character device, expected a JSON file\n", "dev");
+  expect_one_error_line(dz("check /nonexistent.json"),
+                        "dz: error: cannot read '/nonexistent.json': no such file\n", "missing");
+}
+
 TEST(DzCli, CheckBatchOfNothingIsNothing) {
   const DzRun r = dz("check --batch", "");
   EXPECT_EQ(r.status, 0);

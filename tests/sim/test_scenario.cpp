@@ -150,10 +150,20 @@ TEST(Scenario, BadFieldsAreNamed) {
   d = base();
   d["obstacles"][0]["radius"] = 1;
   expect_error(d, "obstacles[0].radius", "unknown field");
-  d = base();
+}
+
+// A value beyond float's range is not an input error: it is beyond the coordinate domain in any
+// scalar, so the obstacle set refuses it and the answer is out_of_range with delta 0, as in double.
+TEST(Scenario, FloatOverflowIsOutOfRangeLikeDouble) {
+  Json d = base();
   d["obstacles"][0]["c"] = {1e300, 0, 0};
-  d["scalar"] = "float";
-  expect_error(d, "obstacles[0]", "overflows");
+  for (const char* scalar : {"float", "double"}) {
+    d["scalar"] = scalar;
+    const Json out = run_check(parse_scenario(d));
+    EXPECT_EQ(out["status"], "out_of_range") << out.dump();
+    EXPECT_EQ(out["delta"], 0.0) << out.dump();
+    EXPECT_EQ(out["rejected_obstacle"], 0) << out.dump();
+  }
 }
 
 TEST(Scenario, OutputHasEveryContractField) {

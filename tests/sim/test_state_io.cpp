@@ -223,3 +223,30 @@ TEST(StateIo, DocumentShapeErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string duplicate_field(const std::string& text) {
+  try {
+    (void)parse_json_text(text);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.detail(), "duplicate key") << e.what();
+    return e.field();
+  }
+  ADD_FAILURE() << "accepted: " << text;
+  return "";
+}
+
+// nlohmann keeps the last of two equal keys silently; the parser refuses them at every depth and
+// names the repeated key by its path (array indices included).
+TEST(StateIo, DuplicateKeysAreRefusedWithTheirPath) {
+  EXPECT_EQ(duplicate_field(R"({"Tb": 0.2, "q": [0], "Tb": 0.3})"), "Tb");
+  EXPECT_EQ(duplicate_field(R"({"robot": {"dh": [], "dh": []}})"), "robot.dh");
+  EXPECT_EQ(duplicate_field(R"({"a": {"b": [1, [2], {"c": 1, "d": {}, "c": 2}]}})"), "a.b[2].c");
+  EXPECT_EQ(duplicate_field(R"([{"k": 1}, {"k": 1, "k": 1}])"), "[1].k");
+  // The same key in sibling or nested objects is not a duplicate.
+  EXPECT_NO_THROW((void)parse_json_text(R"({"k": {"k": 1}, "o": [{"k": 1}, {"k": 2}]})"));
+  EXPECT_EQ(parse_json_text(R"({"k": {"k": 1}, "o": [{"k": 1}, {"k": 2}]})")["o"][1]["k"], 2);
+}
+
+}  // namespace
