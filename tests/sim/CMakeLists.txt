@@ -1,7 +1,5 @@
 # Host tools (sim/): JSON input validation, mesh writers, the dz CLI end to end.
-if(NOT TARGET dz_sim OR NOT TARGET dz)
-  return()
-endif()
+dz_test_area(cli)
 
 dz_add_test(test_sim_state test_state_io.cpp)
 target_link_libraries(test_sim_state PRIVATE dz_sim)
