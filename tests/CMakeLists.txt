@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 
 # Every CTest test has LABELS and a TIMEOUT (checked at the end of each area directory).
-# TIMEOUT values are Release seconds, about 3x the test's measured time on a loaded 2-core
-# machine (tests/README in the commit log: toolchain/test.sh prints the measurements) and at
-# least 30 s; DZ_TEST_TIMEOUT_SCALE multiplies them for slower builds (host-asan sets it).
+# TIMEOUT values are Release seconds: at least 4x the test's time measured by toolchain/test.sh
+# on a loaded 2-core machine (ctest -j2, load average 5-7), at least 30 s, and at least 2x the
+# ASan time once multiplied by DZ_TEST_TIMEOUT_SCALE (host-asan: 5; the tests above 5 s note
+# both times next to their TIMEOUT). host-debug's 20 is an estimate (unoptimised Eigen).
 set(DZ_TEST_TIMEOUT_SCALE 1 CACHE STRING "Integer factor applied to every test TIMEOUT")
 set(DZ_TEST_TIMEOUT_DEFAULT 30)
 # Exit status of tests/core/ctest_gtest.sh for a binary that skipped a case: ctest shows "Skipped".

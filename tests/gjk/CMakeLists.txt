@@ -3,7 +3,7 @@ dz_add_test(test_gjk test_gjk.cpp)
 # Cross-check against libccd: the adapter source is compiled in directly so that this test
 # does not depend on the rest of dz_sim.
 dz_add_test(test_gjk_crosscheck test_gjk_crosscheck.cpp ${PROJECT_SOURCE_DIR}/sim/lib/ccd_adapter.cpp
-            LABELS crosscheck)
+            LABELS crosscheck TIMEOUT 120)  # 26 s Release, 101 s ASan
 target_link_libraries(test_gjk_crosscheck PRIVATE PkgConfig::CCD)
 dz_add_test(test_ccd_adapter test_ccd_adapter.cpp ${PROJECT_SOURCE_DIR}/sim/lib/ccd_adapter.cpp
             LABELS crosscheck)

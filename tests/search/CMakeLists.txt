@@ -1,14 +1,17 @@
 dz_test_area(unit)
 dz_add_test(test_policies test_policies.cpp)
-dz_add_test(test_closed_form test_closed_form.cpp)
+dz_add_test(test_closed_form test_closed_form.cpp TIMEOUT 45)  # 4.9 s Release, 69 s ASan
 dz_add_test(test_delta_search test_delta_search.cpp)
 dz_add_test(test_delta_search_methods test_delta_search_methods.cpp)
 dz_add_test(test_delta_search_wcet test_delta_search_wcet.cpp)
 foreach(shard 0 1 2 3)
-  dz_add_test(test_safety_property_shard${shard} test_safety_property_shard.cpp LABELS property)
+  # 9.4-10.5 s Release, 28-62 s ASan
+  dz_add_test(test_safety_property_shard${shard} test_safety_property_shard.cpp LABELS property
+              TIMEOUT 60)
   target_compile_definitions(test_safety_property_shard${shard} PRIVATE DZ_SHARD=${shard})
 endforeach()
-dz_add_test(test_closed_form_vs_search test_closed_form_vs_search.cpp LABELS crosscheck)
+dz_add_test(test_closed_form_vs_search test_closed_form_vs_search.cpp LABELS crosscheck
+            TIMEOUT 60)  # 9.0 s Release, 39 s ASan
 dz_add_test(test_safety_property_monotone test_safety_property_monotone.cpp LABELS property)
 dz_add_test(test_safety_property_experiments test_safety_property_experiments.cpp LABELS property)
 dz_add_test(test_delta_search_swept test_delta_search_swept.cpp)
