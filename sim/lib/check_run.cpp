@@ -23,16 +23,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// double -> S without undefined behaviour: a finite magnitude beyond S's range becomes +-max(S),
+// which lies outside every domain of the core, so the core answers out_of_range (as it does in
+// double for the same value) instead of the value turning into Inf or an input error.
 template <class S>
-S narrow(double x, const std::string& path) {
-  const S v = static_cast<S>(x);
-  if (!std::isfinite(v)) throw InputError(path, "value overflows the scalar type");
-  return v;
+S narrow(double x) {
+  const double m = static_cast<double>(std::numeric_limits<S>::max());
+  return static_cast<S>(std::fmax(-m, std::fmin(m, x)));
 }
 
 template <class S>
-Vec3<S> vec(const std::array<double, 3>& a, const std::string& path) {
-  return Vec3<S>(narrow<S>(a[0], path), narrow<S>(a[1], path), narrow<S>(a[2], path));
+Vec3<S> vec(const std::array<double, 3>& a) {
+  return Vec3<S>(narrow<S>(a[0]), narrow<S>(a[1]), narrow<S>(a[2]));
 }
 
 // JSON number, or null for NaN/Inf (JSON has neither).
@@ -50,15 +52,15 @@ std::int64_t median(std::vector<std::int64_t> v) {
 template <class S>
 BrakingPolicy<S> braking_policy(const ScenarioSpec& s) {
   BrakingPolicy<S> b;
-  b.Tr = narrow<S>(s.braking.Tr, "braking.Tr");
+  b.Tr = narrow<S>(s.braking.Tr);  // reaction time, both modes
   if (s.braking.mode == BrakingSpec::Mode::Constant) {
     b.mode = BrakingPolicy<S>::Constant;
-    b.Tb = narrow<S>(s.braking.Tb, "braking.Tb");
+    b.Tb = narrow<S>(s.braking.Tb);
   } else {
     b.mode = BrakingPolicy<S>::Adaptive;
     b.n_joints = s.braking.qdd_max.size();
     for (std::size_t i = 0; i < b.n_joints && i < kMaxJoints; ++i)
-      b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i], index("braking.qdd_max", i));
+      b.qdd_max[i] = narrow<S>(s.braking.qdd_max[i]);
   }
   return b;
 }
@@ -77,62 +79,70 @@ template <class S>
 CheckParams<S> check_params(const ScenarioSpec& s, const JointVector<S, kMaxJoints>& qd) {
   SafetyParamsSpec<S> spec;
   spec.braking = braking_policy<S>(s);
-  spec.control_period = narrow<S>(s.control_period, "control_period");
+  spec.control_period = narrow<S>(s.control_period);
   if (s.margin.present) {
     spec.margin.policy = s.margin.policy == MarginSpec::Policy::IsoTs15066
                              ? MarginPolicy::IsoTs15066
                              : MarginPolicy::PaperReproduction;
-    spec.margin.C = narrow<S>(s.margin.C, "margin.C");
-    spec.margin.Z_d = narrow<S>(s.margin.Z_d, "margin.Z_d");
-    spec.margin.Z_r = narrow<S>(s.margin.Z_r, "margin.Z_r");
+    spec.margin.C = narrow<S>(s.margin.C);
+    spec.margin.Z_d = narrow<S>(s.margin.Z_d);
+    spec.margin.Z_r = narrow<S>(s.margin.Z_r);
   }
   CheckParams<S> out;
   out.status = s.parameters == ParametersProfile::Strict
                    ? make_safety_params(spec, out.params)
                    : make_paper_reproduction_params(spec, out.params);
   if (out.status == Status::Ok && s.margin.present)
-    out.status = human_margin(out.params, narrow<S>(s.margin.age, "margin.age"), qd,
+    out.status = human_margin(out.params, narrow<S>(s.margin.age), qd,
                               s.robot.chain.n_joints, S(0), out.margin);
   return out;
 }
 
+// The first obstacle that ObstacleSet::add_* refused, and its status. A refused obstacle is not an
+// input error: like the core's poisoned set, it makes the whole answer that status with delta = 0,
+// for every method (closed_form included, which validates through the same set).
+struct Refusal {
+  Status status{Status::Ok};
+  int obstacle{-1};  // index into the input obstacles
+};
+
 template <class S>
-void fill_obstacles(const ScenarioSpec& s, S margin, ObstacleSet<S>& set) {
+Refusal fill_obstacles(const ScenarioSpec& s, S margin, ObstacleSet<S>& set) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const ObstacleSpec& o = s.obstacles[i];
-    const std::string path = index("obstacles", i);
     const int idx = static_cast<int>(i);
     Status st = Status::Ok;
     switch (o.type) {
       case ObstacleSpec::Type::Point:
-        st = set.add_point(vec<S>(o.p, path), margin, idx);
+        st = set.add_point(vec<S>(o.p), margin, idx);
         break;
       case ObstacleSpec::Type::Sphere:
-        st = set.add_sphere(vec<S>(o.p, path), narrow<S>(o.r, path), margin, idx);
+        st = set.add_sphere(vec<S>(o.p), narrow<S>(o.r), margin, idx);
         break;
       case ObstacleSpec::Type::Capsule:
-        st = set.add_capsule(vec<S>(o.p, path), vec<S>(o.b, path), narrow<S>(o.r, path), margin,
-                            idx);
+        st = set.add_capsule(vec<S>(o.p), vec<S>(o.b), narrow<S>(o.r), margin, idx);
         break;
       case ObstacleSpec::Type::Convex: {
         std::vector<Vec3<S>> v;
-        for (const auto& p : o.vertices) v.push_back(vec<S>(p, path));
+        for (const auto& p : o.vertices) v.push_back(vec<S>(p));
         st = set.add_convex(v.data(), v.size(), margin, idx);
         break;
       }
     }
-    if (st != Status::Ok)
-      throw InputError(path, std::string("rejected by the obstacle set: ") + to_string(st));
+    if (st != Status::Ok) return Refusal{st, idx};
   }
+  return Refusal{};
 }
 
 template <class S>
-Json result_json(const ScenarioSpec& s, Status status, S delta, const S* per_link,
+Json result_json(const ScenarioSpec& s, const Refusal& refused, Status computed, S delta, const S* per_link,
                  std::size_t n_links, int limiting_link, int limiting_obstacle,
                  std::uint32_t iterations, std::uint32_t support_calls, Json separation,
                  std::int64_t ns) {
   Json out = Json::object();
   if (!s.id.is_null()) out["id"] = s.id;
+  const Status status = refused.status != Status::Ok ? refused.status : computed;
+  if (refused.status != Status::Ok) out["rejected_obstacle"] = refused.obstacle;
   out["status"] = to_string(status);
   out["method"] = check_method_name(s.method);
   out["scalar"] = s.scalar == ScalarType::Float ? "float" : "double";
@@ -154,7 +164,7 @@ Json result_json(const ScenarioSpec& s, Status status, S delta, const S* per_lin
 
 template <class S>
 Json params_failure(const ScenarioSpec& s, Status st) {
-  Json out = result_json<S>(s, st, S(0), nullptr, 0, -1, -1, 0, 0, Json(0.0), 0);
+  Json out = result_json<S>(s, Refusal{}, st, S(0), nullptr, 0, -1, -1, 0, 0, Json(0.0), 0);
   out["margin"] = 0.0;
   return out;
 }
@@ -167,9 +177,9 @@ Json run_search_method(const ScenarioSpec& s) {
   const CheckParams<S> params = check_params<S>(s, qd);
   if (params.status != Status::Ok) return params_failure<S>(s, params.status);
   auto set = std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>());
-  fill_obstacles(s, params.margin, *set);
+  const Refusal refused = fill_obstacles(s, params.margin, *set);
   SearchConfig<S> cfg;
-  cfg.tolerance = narrow<S>(s.tolerance, "tolerance");
+  cfg.tolerance = narrow<S>(s.tolerance);
   cfg.braking = params.params.braking();
   cfg.method = s.method == CheckMethod::Sampled ? ZoneMethod::Sampled
                : s.method == CheckMethod::Exact ? ZoneMethod::Exact
@@ -189,9 +199,9 @@ Json run_search_method(const ScenarioSpec& s) {
   }
   std::uint32_t calls = r.support_calls;
   if (ccd) calls += ccd->support_calls();  // libccd's support callbacks of the last run
-  Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link,
-                            r.limiting_obstacle, r.iterations, calls, number(r.separation),
-                            median(ns));
+  Json out = result_json<S>(s, refused, r.status, r.delta, r.per_link_delta, r.n_links,
+                            r.limiting_link, r.limiting_obstacle, r.iterations, calls,
+                            number(r.separation), median(ns));
   out["margin"] = number(params.margin);
   return out;
 }
@@ -210,7 +220,7 @@ Json run_closed_form(const ScenarioSpec& s) {
   const bool inflate = params.margin > S(0);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Point) {
-      const Vec3<S> p = vec<S>(s.obstacles[i].p, index("obstacles", i));
+      const Vec3<S> p = vec<S>(s.obstacles[i].p);
       if (inflate) spheres.push_back(Sphere<S>{p, params.margin});
       else points.push_back(p);
       input_index.push_back(static_cast<int>(i));
@@ -218,8 +228,8 @@ Json run_closed_form(const ScenarioSpec& s) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (s.obstacles[i].type == ObstacleSpec::Type::Sphere) {
       Sphere<S> sp;
-      sp.c = vec<S>(s.obstacles[i].p, index("obstacles", i));
-      sp.r = narrow<S>(s.obstacles[i].r, index("obstacles", i)) + params.margin;
+      sp.c = vec<S>(s.obstacles[i].p);
+      sp.r = narrow<S>(s.obstacles[i].r) + params.margin;
       spheres.push_back(sp);
       input_index.push_back(static_cast<int>(i));
     }
@@ -229,29 +239,24 @@ Json run_closed_form(const ScenarioSpec& s) {
   obs.spheres = spheres.data();
   obs.n_spheres = spheres.size();
   const BrakingPolicy<S> policy = params.params.braking();
+  // Validated through the search's obstacle set, so that every method refuses the same obstacles.
+  const Refusal refused =
+      fill_obstacles(s, params.margin, *std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>()));
 
   std::vector<std::int64_t> ns;
   ClosedFormResult<S> r;
   for (long long k = 0; k < s.repeat; ++k) {
     const Clock::time_point t0 = Clock::now();
-    r = ClosedFormResult<S>{};
-    WireModel<S, kMaxJoints> wire;
-    LinkState<S> links[kMaxJoints + 1];
-    std::size_t nl = 0;
-    BrakingLaw<S> law;
-    Status st = wire_model(chain, q, qd, wire);
-    if (st == Status::Ok) st = link_states(wire, links, nl);
-    if (st == Status::Ok) st = make_braking_law(policy, qd, chain.n_joints, law);
-    if (st == Status::Ok) r = closed_form_delta(links, nl, chain.clearance, obs, law);
-    else r.status = st;
+    // The robot-level entry: joint limits, FK, wire domain and braking law as delta_search.
+    r = closed_form_delta(chain, q, qd, obs, policy);
     const Clock::time_point t1 = Clock::now();
     ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
   }
   int lim = r.limiting_obstacle;
   if (lim >= 0 && static_cast<std::size_t>(lim) < input_index.size()) lim = input_index[std::size_t(lim)];
-  Json out = result_json<S>(s, r.status, r.delta, r.per_link_delta, r.n_links, r.limiting_link, lim,
-                            0, 0, Json(nullptr), median(ns));
-  out["delta_upper"] = r.status == Status::Ok ? number(r.delta_upper) : Json(0.0);
+  Json out = result_json<S>(s, refused, r.status, r.delta, r.per_link_delta, r.n_links,
+                            r.limiting_link, lim, 0, 0, Json(nullptr), median(ns));
+  out["delta_upper"] = out["status"] == "ok" ? number(r.delta_upper) : Json(0.0);
   out["margin"] = number(params.margin);
   return out;
 }
