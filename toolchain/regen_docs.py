@@ -299,7 +299,7 @@ def safety_property(ctx):
         lines.append(f"| {sc} | {n:,} | {pct(con, n)} / {pct(zero, n)} / {pct(one, n)} | {err} | {chk:,} | **{vio}** | "
                      f"{worst:.2g} |")
     c = tot["closed form"]
-    lines += ["", f"- Closed form through the same check (obstacle sets without capsules): {c[0]:,} scenarios, "
+    lines += ["", f"- Closed form through the same check (obstacle sets of points and spheres only): {c[0]:,} scenarios, "
               f"{c[1]:,} checks, **{c[2]}** violations; the search above the closed form's `delta_upper`: {c[3]}.",
               f"- Monotonicity: {int(mono[1]):,} trials ({int(mono[2]):,} constrained): δ rose in {mono[3]} after "
               f"shrinking the obstacles, fell in **{mono[4]}** (search) and **{mono[5]}** (closed form)."]
