@@ -96,12 +96,13 @@ struct DhChain {
 // Ok if q_min <= q <= q_max and |qd| <= qd_max on every active joint (the limits lie within
 // +-kMaxJointAngle by validate(), so this also enforces the FK domain). Every robot-level entry
 // of the core (delta_search, closed_form_delta) calls it with qd = qd_n: a state outside the
-// limits answers OutOfRange, delta = 0. InvalidArgument for an invalid chain, NonFinite for NaN/Inf
-// in q or qd, else OutOfRange.
+// limits answers OutOfRange, delta = 0. An invalid chain answers validate()'s status, NaN/Inf in q
+// or qd NonFinite, a value beyond a limit OutOfRange.
 template <class S, std::size_t N>
 Status check_joint_limits(const DhChain<S, N>& chain, const kin_detail::JointArg<S, N>& q,
                           const kin_detail::JointArg<S, N>& qd) {
-  if (chain.validate() != Status::Ok) return Status::InvalidArgument;
+  const Status cs = chain.validate();  // its own status: e.g. OutOfRange for limits beyond 64 rad
+  if (cs != Status::Ok) return cs;
   const std::size_t n = chain.n_joints;
   for (std::size_t i = 0; i < n; ++i) {  // bound: N
     const Eigen::Index k = Eigen::Index(i);

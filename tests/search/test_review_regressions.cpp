@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 #include <memory>
 #include <random>
 
@@ -159,10 +160,8 @@ void chain_domain_case() {
   EXPECT_EQ(chain.validate(), Status::OutOfRange);
   JV<S> q = JV<S>::Zero(), qd = JV<S>::Zero();
   qd[0] = S(1);
-  auto set = far_set<S>();
-  const DeltaResult<S> r = delta_search(chain, q, qd, *set, constant_cfg<S>(ZoneMethod::Analytic));
-  EXPECT_NE(r.status, Status::Ok);
-  EXPECT_EQ(r.delta, S(0));
+  expect_out_of_range_everywhere(chain, q, qd, "chain limits beyond kMaxJointAngle");
+  EXPECT_EQ(check_joint_limits(chain, q, qd), Status::OutOfRange);
 }
 TEST(JointDomain, ChainLimitsBeyondFkDomainRefusedDouble) { chain_domain_case<double>(); }
 TEST(JointDomain, ChainLimitsBeyondFkDomainRefusedFloat) { chain_domain_case<float>(); }
@@ -533,10 +532,14 @@ void warm_case(int& same, int& differ, int& scaled) {
       const Vec3<S> c(S(1.1 + 0.5 * x), S(0.8 * y), S(0.9 + 0.7 * z));
       const S rad = S(0.05 + 0.04 * (r + 1));
       ASSERT_EQ(set->add_sphere(c, rad), Status::Ok);
-      // Reference sphere: the stored float values, exactly, plus the float touch tolerance
-      // the set inflates by (the search answers for the inflated set).
+      // Reference sphere: the stored values, exactly, shrunk by the scalar's zone error e. A
+      // Separated certificate against the set's sphere r + T means the computed zone overlaps it
+      // by <= T, i.e. does not touch the sphere r; the computed zone is within e of the exact
+      // one (float: FK budget 2e-6 m + zone rounding <= 2e-6 m, docs/safety-domain.md; double:
+      // 1e-12 m), so the exact zone at the returned delta does not touch the sphere r - e.
+      const double e = std::is_same<S, float>::value ? 4e-6 : 1e-12;
       sph[k] = Sphere<double>{Vec3<double>(double(c.x()), double(c.y()), double(c.z())),
-                              double(rad) + double(gjk_touch_tolerance<S>())};
+                              double(rad) - e};
     }
     JV<S> q = JV<S>::Zero(), qd = JV<S>::Zero();
     JV<double> qq = JV<double>::Zero(), qqd = JV<double>::Zero();
@@ -558,9 +561,10 @@ void warm_case(int& same, int& differ, int& scaled) {
     bp.Tb = double(warm.braking.Tb);
     const ClosedFormResult<double> ex = closed_form_delta(chain_d, qq, qqd, obs, bp);
     ASSERT_EQ(ex.status, Status::Ok);
-    // Safety of both answers against the exact optimum (float FK and rounding: 1e-5 relative).
-    EXPECT_LE(double(rw.delta), ex.delta_upper + 1e-5) << scene;
-    EXPECT_LE(double(rc.delta), ex.delta_upper + 1e-5) << scene;
+    // Safety of both answers: never above the exact optimum for the shrunk spheres (the closed
+    // form's delta_upper, double; 1e-12 for its own rounding).
+    EXPECT_LE(double(rw.delta), ex.delta_upper + 1e-12) << scene;
+    EXPECT_LE(double(rc.delta), ex.delta_upper + 1e-12) << scene;
     if (rc.delta > S(0) && rc.delta < S(1)) ++scaled;
     if (rw.delta == rc.delta) {
       ++same;
@@ -569,9 +573,9 @@ void warm_case(int& same, int& differ, int& scaled) {
       std::printf("scene %d warm %.6f cold %.6f exact %.6f\n", scene, double(rw.delta),
                   double(rc.delta), ex.delta_upper);
       // They part only where a query falls in float GJK's liveness band (gap <~ 1e-3 m reads
-      // Degenerate = collision, docs/gjk.md); the zone grows >= 0.14 m per unit delta here
-      // (1/2 T_b |v|, |v| >= 1 m/s at the limiting link), so the band spans <= 7e-3 in delta:
-      // 8 cells of 2^-10.
+      // Degenerate = collision, docs/gjk.md). A band of 1e-3 m over a zone growing 1/2 T_b |v|
+      // per unit delta (0.14 m at |v| = 1 m/s) is ~7e-3 in delta: asserted <= 8 cells of 2^-10
+      // (an estimate, not a proof: the measured worst is 4 cells; safety is asserted above).
       EXPECT_LE(std::fabs(rw.delta - rc.delta), S(8) * cell * S(1.0001)) << scene;
     }
   }
@@ -585,12 +589,13 @@ TEST(WarmStart, DoubleIdenticalToColdAndSafe) {
   EXPECT_GT(scaled, 100);
 }
 
-TEST(WarmStart, FloatWithinOneCellOfColdAndSafe) {
+TEST(WarmStart, FloatWithinFewCellsOfColdAndSafe) {
   int same = 0, differ = 0, scaled = 0;
   warm_case<float>(same, differ, scaled);
   std::printf("float warm vs cold: same %d, differ %d, scaled %d\n", same, differ, scaled);
   EXPECT_GT(scaled, 100);
-  EXPECT_GE(same, 380);  // rare: 10 of 400 measured (the review: 5 of 400 on its scenes)
+  EXPECT_GE(same, 380);  // rare: 10 of 400 measured (the review: 5 of 400 on its scenes); a
+                         // broken warm start (a wrong axis kept) would part far more often
 }
 
 }  // namespace
