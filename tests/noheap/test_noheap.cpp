@@ -335,20 +335,32 @@ TYPED_TEST(NoHeap, DeltaSearchEveryPath) {
   DZ_REQUIRE_HOOK();
   World<S>& w = world<S>();
   const BrakingPolicy<S>& adaptive = w.adaptive;
-  // The five kinds together; the point (index 0) is the nearest and limits delta.
-  w.all.clear();
-  ASSERT_EQ(w.all.add_point(w.ahead), Status::Ok);
-  ASSERT_EQ(w.all.add_sphere(Vec3<S>(w.ahead + S(0.05) * w.dir), S(0.02)), Status::Ok);
-  ASSERT_EQ(w.all.add_capsule(Vec3<S>(w.ahead + S(0.08) * w.dir - S(0.02) * w.side),
-                              Vec3<S>(w.ahead + S(0.08) * w.dir + S(0.02) * w.side), S(0.01)),
-            Status::Ok);
-  ASSERT_EQ(w.all.add_triangle(Vec3<S>(w.ahead + S(0.1) * w.dir + S(0.02) * w.side),
-                               Vec3<S>(w.ahead + S(0.1) * w.dir - S(0.02) * w.side),
-                               Vec3<S>(w.ahead + S(0.12) * w.dir)),
-            Status::Ok);
+  // The five kinds together; the point (index 0) is the nearest and limits delta. The set is
+  // rebuilt every firmware cycle: clear, every add_*, a refused add (sticky status) and
+  // validate run under the hook too.
   ConvexPolytope<S> cube = w.cube;  // 0.15 m further along v_b, inflated by a 1 cm margin
   for (std::size_t i = 0; i < cube.n; ++i) cube.v[i] += S(0.15) * w.dir;
-  ASSERT_EQ(w.all.add_convex(cube, S(0.01)), Status::Ok);
+  Status add_st[8];
+  const std::size_t n_set = allocations_of([&] {
+    w.all.clear();
+    add_st[0] = w.all.add_point(Vec3<S>(S(99), S(0), S(0)));  // refused: poisons the set
+    add_st[1] = w.all.validate();
+    w.all.clear();
+    add_st[2] = w.all.add_point(w.ahead);
+    add_st[3] = w.all.add_sphere(Vec3<S>(w.ahead + S(0.05) * w.dir), S(0.02));
+    add_st[4] = w.all.add_capsule(Vec3<S>(w.ahead + S(0.08) * w.dir - S(0.02) * w.side),
+                                  Vec3<S>(w.ahead + S(0.08) * w.dir + S(0.02) * w.side), S(0.01));
+    add_st[5] = w.all.add_triangle(Vec3<S>(w.ahead + S(0.1) * w.dir + S(0.02) * w.side),
+                                   Vec3<S>(w.ahead + S(0.1) * w.dir - S(0.02) * w.side),
+                                   Vec3<S>(w.ahead + S(0.12) * w.dir));
+    add_st[6] = w.all.add_convex(cube, S(0.01));
+    add_st[7] = w.all.validate();
+  });
+  EXPECT_EQ(n_set, 0u);
+  EXPECT_EQ(add_st[0], Status::OutOfRange);
+  EXPECT_EQ(add_st[1], Status::OutOfRange);
+  for (int k = 2; k < 8; ++k) EXPECT_EQ(add_st[k], Status::Ok) << k;
+  ASSERT_EQ(w.all.size(), 5u);
   constexpr int kRuns = 3 * 2 * 2 * 2 * 2 + 3 * 5 + 4;
   static SearchRun<S> runs[kRuns];
   int n_runs = 0;

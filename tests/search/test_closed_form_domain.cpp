@@ -69,9 +69,11 @@ bool condition3_holds(const Scene<S>& sc, S delta, L& worst) {
     const LinkState<S>& l = sc.links[i];
     const Vec3<L> ra = l.r_a.template cast<L>(), rb = l.r_b.template cast<L>();
     const Vec3<L> va = l.v_a.template cast<L>(), vb = l.v_b.template cast<L>();
-    if (va.squaredNorm() == L(0) && vb.squaredNorm() == L(0)) continue;  // at rest: never limits
-    L k = k0;
     const L Delta = L(sc.clearance[i]);
+    // At rest: never limits (a thick link spinning about its segment is not at rest).
+    const bool spins = Delta > L(0) && l.omega.squaredNorm() > S(0);
+    if (va.squaredNorm() == L(0) && vb.squaredNorm() == L(0) && !spins) continue;
+    L k = k0;
     if (Delta > L(0)) {  // eq. 17 with the exact segment distance (projection, long double)
       auto seg_dist = [&](const Vec3<L>& p) {
         const Vec3<L> ab = rb - ra;

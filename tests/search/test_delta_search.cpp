@@ -419,7 +419,7 @@ TEST(DeltaSearch, FloatAgreesWithDouble) {
     worst = std::fmax(worst, gap);
     if (gap <= 2e-3) ++agree;
     // The float answer, re-checked in double against the double obstacles, is collision-free:
-    // float inflates by its touch tolerance 1e-5 m, far above float's FK rounding (~1e-7 m).
+    // float inflates by its touch tolerance 3e-5 m, far above float's FK rounding (~2.4e-7 m).
     EXPECT_TRUE(ref_free_at(cd, qd_, vd_, *sd, config<double>(), double(rf.delta))) << trial;
   }
   // Documented bound (docs/wcet.md, float section): |delta_f - delta_d| <= 2 tol except where the

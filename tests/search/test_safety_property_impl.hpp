@@ -221,8 +221,11 @@ inline void check_delta(const LinkState<double>* links, std::size_t nl, const do
     // At rest for all delta. End speeds <= 1e-12 m/s (the FK rounding of a point on its joint's
     // axis, ~eps |w| |r| = 1e-17 m/s; the float search computes exactly 0 there) move the link by
     // < 1e-11 m within kMaxBrakingTime = 10 s, far below every touch tolerance: at rest too.
-    if (std::fmax(l.v_a.norm(), l.v_b.norm()) <= 1e-12) continue;
+    // A THICK link spinning about its own segment (omega != 0, still ends) is not at rest: its
+    // surface moves, so beta* = 0 must still give delta = 0 (link_moves, link_state.hpp).
     const double Delta = clearance[i];
+    const bool spins = Delta > 0 && l.omega.norm() > 1e-12;
+    if (std::fmax(l.v_a.norm(), l.v_b.norm()) <= 1e-12 && !spins) continue;
     double d_min = 1e300;
     for (int j = 0; j < n_obs; ++j) {
       const Obs& o = obs[j];
@@ -375,6 +378,7 @@ void run_scenario(std::mt19937& rng, ShardStats& st) {
   if (U(rng) < 0.5) {
     cfg.braking.mode = BrakingPolicy<S>::Constant;
     cfg.braking.Tb = S(0.05 + 0.45 * U(rng));
+    cfg.braking.Tr = U(rng) < 0.5 ? S(0) : S(0.1 * U(rng));  // reaction time counts here too
   } else {
     cfg.braking.mode = BrakingPolicy<S>::Adaptive;
     cfg.braking.Tr = S(0.1 * U(rng));
@@ -403,8 +407,14 @@ void run_scenario(std::mt19937& rng, ShardStats& st) {
   bp.n_joints = cfg.braking.n_joints;
   for (std::size_t i = 0; i < kMaxJoints; ++i) bp.qdd_max[i] = double(cfg.braking.qdd_max[i]);
   const JointVector<double, kMaxJoints> qdd = qds.template cast<double>();
+  // The zone time T(delta) = T_r + T_b(delta) computed here, not by the code under test
+  // (docs/braking-and-margins.md): Constant T_r + T_b; Adaptive T_r + delta max_i |qd_i|/qdd_i.
   BrakingLaw<double> law;
-  ASSERT_EQ(make_braking_law(bp, qdd, cd.n_joints, law), Status::Ok);
+  law.c0 = bp.Tr + (bp.mode == BrakingPolicy<double>::Constant ? bp.Tb : 0.0);
+  law.c1 = 0.0;
+  if (bp.mode == BrakingPolicy<double>::Adaptive)
+    for (std::size_t i = 0; i < cd.n_joints; ++i)
+      law.c1 = std::fmax(law.c1, std::fabs(qdd[Eigen::Index(i)]) / bp.qdd_max[i]);
   const double slack = std::is_same<S, float>::value ? 2e-5 : 1e-9;
   double clear_d[kMaxJoints + 1];
   for (std::size_t i = 0; i <= kMaxJoints; ++i) clear_d[i] = double(cs.clearance[i]);
