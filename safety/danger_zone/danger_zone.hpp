@@ -1,6 +1,6 @@
 // Analytic danger zone (representation (a)): conv(B(o_a,R_a) U B(o_b,R_b)), a "round cone".
 // It contains the exact DZ = U_s B(o_s,R_s) (eq. 11) because R_s = Tb/2 |v_s| is convex in s
-// and so R_s <= (1-s) R_a + s R_b (facts.md section 2). Its support mapping is exact and O(1).
+// and so R_s <= (1-s) R_a + s R_b (docs/geometry.md). Its support mapping is exact and O(1).
 #pragma once
 #include "safety/danger_zone/link_state.hpp"
 #include "safety/geometry/shapes.hpp"

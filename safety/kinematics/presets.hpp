@@ -1,4 +1,4 @@
-// Robot presets, reproducing /work/shared/reference/robots.md exactly (see docs/kinematics.md).
+// Robot presets, reproducing the manufacturers' tables copied in docs/kinematics.md exactly.
 // Tables are double constants cast once to S; angles in rad, lengths in m.
 #pragma once
 #include "safety/kinematics/dh_chain.hpp"
@@ -22,7 +22,7 @@ namespace preset_detail {
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDeg = kPi / 180.0;
-// UR e-series and KUKA iiwa publish no joint acceleration bound in robots.md. We assume a
+// UR e-series and KUKA iiwa publish no joint acceleration bound (docs/kinematics.md). We assume a
 // conservative full-speed stop over kAssumedStopTime seconds: qdd_max = qd_max / 1.0 s. A lower
 // qdd_max gives a longer adaptive braking time (eq. 14) and therefore larger danger zones, so
 // under-estimating the deceleration capability is the safe direction. (Comau: 0.28 s in the paper.)
@@ -41,7 +41,7 @@ inline constexpr double kT = kAssumedStopTime;
 inline constexpr double kUr5eQd = 3.1416;
 inline constexpr double kUrRange = 2.0 * kPi;
 
-// Comau Smart SiX 6-1.4, standard DH, theta offset -pi/2 on joint 2 (robots.md).
+// Comau Smart SiX 6-1.4, standard DH, theta offset -pi/2 on joint 2 (docs/kinematics.md).
 inline constexpr Table kComau{
     DhConvention::Standard, 6,
     {0.450, 0.0, 0.0, 0.64707, 0.0, 0.095, 0.0},

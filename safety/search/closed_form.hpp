@@ -1,5 +1,5 @@
 // Closed-form delta for POINT and SPHERE obstacles: the diverse second implementation of the
-// delta-search and its test oracle (facts.md section 2; derivation in docs/closed-form.md).
+// delta-search and its test oracle (derivation in docs/closed-form.md).
 //
 // delta enters eq. (3) only through k = delta T_b(delta) (braking.hpp). For one link and one
 // obstacle the largest admissible k is the product bound

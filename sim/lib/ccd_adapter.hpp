@@ -1,7 +1,7 @@
 // Diverse collision channel (host only): the same support functions run through libccd 2.1
 // (double precision) ccdGJKIntersect and ccdMPRIntersect. See docs/gjk.md.
 //
-// libccd quirks handled here (facts.md section 6):
+// libccd quirks handled here (docs/references.md, libccd's measured behaviour):
 //  * the support callback receives an unnormalised direction (our shapes accept any d);
 //  * ccdGJKIntersect answers "no intersection" when it reaches max_iterations (fail-UNSAFE):
 //    we count support calls (1 before the loop + 1 per iteration) and, when the count shows

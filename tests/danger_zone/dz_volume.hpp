@@ -1,6 +1,6 @@
 // Volumes for the Table III study (test side, double): the round cone (a) in closed form, the
 // exact zone as a solid of revolution V = pi * integral F+(x) dx (F is one quadratic per piece,
-// so Simpson's rule on the pieces is exact), and a Hammersley QMC estimate (facts.md 3).
+// so Simpson's rule on the pieces is exact), and a Hammersley QMC estimate (docs/references.md).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -71,7 +71,7 @@ inline double radical_inverse(unsigned k, unsigned base) {
   return r;
 }
 
-// Hammersley QMC volume of {p : inside(p)} within the box [lo, hi] (facts.md section 3).
+// Hammersley QMC volume of {p : inside(p)} within the box [lo, hi] (docs/references.md).
 template <class Inside>
 double hammersley_volume(const V3& lo, const V3& hi, unsigned n, Inside inside) {
   unsigned count = 0;

@@ -79,7 +79,7 @@ TEST(ExactDz, EnvelopeOfEq13IsOnTheBoundary) {
 }
 
 TEST(ExactDz, ConvexRadiusBoundOfTheRoundCone) {
-  // R_s <= (1-s) R_a + s R_b (facts.md 2): the exact zone lies inside (a).
+  // R_s <= (1-s) R_a + s R_b (docs/geometry.md): the exact zone lies inside (a).
   std::mt19937_64 g(23);
   for (int i = 0; i < dzt::scaled(2000); ++i) {
     const dzt::Case c = dzt::random_case(g);

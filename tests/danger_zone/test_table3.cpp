@@ -7,7 +7,7 @@ namespace {
 
 using dzt::V3;
 
-TEST(Volume, HammersleyTestVectors) {  // facts.md section 3, N = 1000
+TEST(Volume, HammersleyTestVectors) {  // docs/references.md (Hammersley test vectors), N = 1000
   EXPECT_DOUBLE_EQ(dzt::radical_inverse(1, 2), 0.5);
   EXPECT_NEAR(dzt::radical_inverse(1, 3), 0.333333, 1e-6);
   EXPECT_DOUBLE_EQ(dzt::radical_inverse(2, 2), 0.25);

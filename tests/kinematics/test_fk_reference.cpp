@@ -1,4 +1,4 @@
-// Forward kinematics against an INDEPENDENT reference: the raw tables of robots.md are typed in
+// Forward kinematics against an INDEPENDENT reference: the raw tables of docs/kinematics.md are typed in
 // again here and multiplied as elementary 4x4 homogeneous matrices (no library internals), plus
 // literal frame origins computed by hand, so that a typo in a preset table is caught.
 #include <gtest/gtest.h>
@@ -65,7 +65,7 @@ struct RawRobot {
   RawRow flange_row;
 };
 
-// Tables copied from /work/shared/reference/robots.md.
+// Tables copied from docs/kinematics.md (the manufacturers' published tables).
 RawRobot raw(Preset p) {
   const double h = kPi / 2;
   switch (p) {
