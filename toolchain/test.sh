@@ -13,9 +13,19 @@ phase() {
   "$@"
   echo "test.sh: $what: $((SECONDS - t0)) s"
 }
+# ctest exits 0 on skipped tests. Only host-asan may skip (the no-heap proofs, whose allocation
+# hook is inert under ASan); a skip in host-release fails the run.
+run_ctest() {
+  local preset="$1" log="build/$1/ctest.log"
+  ctest --preset "$preset" -j"$jobs" 2>&1 | tee "$log"
+  if [ "$preset" = host-release ] && grep -q "tests did not run" "$log"; then
+    echo "test.sh: host-release skipped a test (see the list above): every test must run here" >&2
+    return 1
+  fi
+}
 for preset in host-release host-asan; do
   phase "$preset configure" cmake --preset "$preset"
   phase "$preset build" cmake --build --preset "$preset" -j"$jobs"
-  phase "$preset test" ctest --preset "$preset" -j"$jobs"
+  phase "$preset test" run_ctest "$preset"
 done
 echo "test.sh: total: $SECONDS s"
