@@ -474,9 +474,12 @@ def target_compile_line(ctx):
     line = re.sub(r"\S*/(arm-none-eabi-g\+\+)", r"\1", line)
     line = re.sub(r" -o \S+", " -o gjk/instantiate.cpp.obj", line)
     line = re.sub(r" -c \S+", " -c safety/gjk/instantiate.cpp", line)
+    # The docs carry no absolute path: Eigen's system include directory becomes $EIGEN3_INCLUDE.
+    line = re.sub(r"-isystem /\S*eigen3", "-isystem $EIGEN3_INCLUDE", line)
     return [stamp("toolchain/regen-docs.sh target-compile-line") + " It runs `toolchain/target-check.sh` and "
             "copies the compile line of `safety/gjk/instantiate.cpp` from `build/target-m7/compile_commands.json` "
-            "(repository paths relative to its root):", "```", line, "```"]
+            "(repository paths relative to its root; `$EIGEN3_INCLUDE` is the libeigen3-dev include "
+            "directory, `pkg-config --cflags eigen3`):", "```", line, "```"]
 
 
 # ---------------------------------------------------------------- safety-manual.md
