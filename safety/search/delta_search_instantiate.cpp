@@ -1,5 +1,6 @@
 // Explicit instantiations of the delta-search in float and double under the safety flags.
 #include "safety/search/delta_search.hpp"
+#include "safety/search/validated_search.hpp"
 
 namespace dz {
 template class ObstacleSet<float>;
@@ -10,6 +11,15 @@ template DeltaResult<float> delta_search<float, kMaxJoints>(
 template DeltaResult<double> delta_search<double, kMaxJoints>(
     const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
     const JointVector<double, kMaxJoints>&, const ObstacleSet<double>&, const SearchConfig<double>&);
+// The product entries (validated parameter set), float on the target, double as the reference.
+template DeltaResult<float> delta_search<float, kMaxJoints>(
+    const DhChain<float, kMaxJoints>&, const JointVector<float, kMaxJoints>&,
+    const JointVector<float, kMaxJoints>&, const ObstacleSet<float>&, const SafetyParams<float>&,
+    const SearchConfig<float>&);
+template DeltaResult<double> delta_search<double, kMaxJoints>(
+    const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
+    const JointVector<double, kMaxJoints>&, const ObstacleSet<double>&, const SafetyParams<double>&,
+    const SearchConfig<double>&);
 template std::uint32_t bisection_steps<float>(float);
 template std::uint32_t bisection_steps<double>(double);
 }  // namespace dz

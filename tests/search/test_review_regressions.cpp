@@ -15,6 +15,7 @@
 #include <random>
 
 #include "safety/search/closed_form.hpp"
+#include "safety/search/validated_search.hpp"
 #include "test_delta_search_util.hpp"
 
 namespace {
@@ -599,3 +600,93 @@ TEST(WarmStart, FloatWithinFewCellsOfColdAndSafe) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// ValidatedEntry: the product entries take the braking policy from a strict parameter set only.
+// ---------------------------------------------------------------------------------------------
+
+template <class S>
+void validated_entry_case() {
+  Chain<S> chain;
+  ASSERT_EQ(make_preset(Preset::ComauSmartSix, chain), Status::Ok);
+  JV<S> q = JV<S>::Zero(), qd = JV<S>::Zero();
+  nominal_state(q, qd);
+  WireModel<S, kMaxJoints> w;
+  ASSERT_EQ(wire_model(chain, q, qd, w), Status::Ok);
+  // A point ahead of the tip: delta strictly inside (0, 1).
+  const Vec3<S> tip = w.origin[w.n_frames - 1], v = w.velocity[w.n_frames - 1];
+  const Vec3<S> p = tip + S(0.1) * v;
+  auto set = std::make_unique<ObstacleSet<S>>();
+  ASSERT_EQ(set->add_point(p), Status::Ok);
+  SafetyParamsSpec<S> spec;
+  spec.braking.mode = BrakingPolicy<S>::Constant;
+  spec.braking.Tb = S(0.2823);
+  spec.braking.Tr = S(0.004);
+  SafetyParams<S> strict, repro, none;
+  ASSERT_EQ(make_safety_params(spec, strict), Status::Ok);
+  ASSERT_EQ(make_paper_reproduction_params(spec, repro), Status::Ok);
+  SearchConfig<S> cfg = constant_cfg<S>(ZoneMethod::Analytic);
+  cfg.braking.Tb = S(-1);  // garbage: the product entry must not read it
+  SearchConfig<S> raw = constant_cfg<S>(ZoneMethod::Analytic);
+  raw.braking = strict.braking();
+  const DeltaResult<S> a = delta_search(chain, q, qd, *set, strict, cfg);
+  const DeltaResult<S> b = delta_search(chain, q, qd, *set, raw);
+  ASSERT_EQ(a.status, Status::Ok);
+  EXPECT_GT(a.delta, S(0));
+  EXPECT_LT(a.delta, S(1));
+  EXPECT_EQ(a.delta, b.delta);
+  for (const SafetyParams<S>* bad : {&repro, &none}) {
+    const DeltaResult<S> r = delta_search(chain, q, qd, *set, *bad, cfg);
+    EXPECT_EQ(r.status, Status::InvalidArgument);
+    EXPECT_EQ(r.delta, S(0));
+  }
+  const ClosedFormResult<S> ca = closed_form_delta(chain, q, qd, cf_points(&p, 1), strict);
+  const ClosedFormResult<S> cb = closed_form_delta(chain, q, qd, cf_points(&p, 1), strict.braking());
+  ASSERT_EQ(ca.status, Status::Ok);
+  EXPECT_EQ(ca.delta, cb.delta);
+  EXPECT_GT(ca.delta, S(0));
+  EXPECT_LT(ca.delta, S(1));
+  for (const SafetyParams<S>* bad : {&repro, &none}) {
+    const ClosedFormResult<S> r = closed_form_delta(chain, q, qd, cf_points(&p, 1), *bad);
+    EXPECT_EQ(r.status, Status::InvalidArgument);
+    EXPECT_EQ(r.delta, S(0));
+  }
+}
+TEST(ValidatedEntry, StrictParamsOnlyDouble) { validated_entry_case<double>(); }
+TEST(ValidatedEntry, StrictParamsOnlyFloat) { validated_entry_case<float>(); }
+
+// ---------------------------------------------------------------------------------------------
+// BisectionCap: a tolerance below 2^-kBisectionMaxSteps stops at the cap and still returns a
+// VERIFIED delta (the last one certified free), never the colliding bracket end.
+// ---------------------------------------------------------------------------------------------
+
+TEST(BisectionCap, CappedSearchReturnsTheLastVerifiedDelta) {
+  using D = double;
+  Chain<D> chain;
+  ASSERT_EQ(make_preset(Preset::ComauSmartSix, chain), Status::Ok);
+  JV<D> q, qd;
+  nominal_state(q, qd);
+  WireModel<D, kMaxJoints> w;
+  ASSERT_EQ(wire_model(chain, q, qd, w), Status::Ok);
+  const Vec3<D> tip = w.origin[w.n_frames - 1], v = w.velocity[w.n_frames - 1];
+  const Vec3<D> p = tip + 0.1 * v;
+  auto set = std::make_unique<ObstacleSet<D>>();
+  ASSERT_EQ(set->add_point(p), Status::Ok);
+  SearchConfig<D> cfg = constant_cfg<D>(ZoneMethod::Analytic);
+  cfg.tolerance = 1e-30;  // ceil(log2(1e30)) = 100 steps requested, capped at 32
+  cfg.compute_separation = false;
+  const DeltaResult<D> r = delta_search(chain, q, qd, *set, cfg);
+  ASSERT_EQ(r.status, Status::Ok);
+  EXPECT_EQ(bisection_steps(cfg.tolerance), kBisectionMaxSteps);
+  EXPECT_LE(r.iterations, std::uint32_t(r.n_links) * kBisectionMaxSteps);
+  EXPECT_GE(r.iterations, kBisectionMaxSteps - 1);  // the tip's link ran (nearly) to the cap
+  // Independent checks: below the exact optimum (closed form, exact for a point), free at the
+  // answer and colliding one capped cell pair above it (round-cone reference, no GJK): the
+  // answer is the bracket's verified end, 2^-32 wide.
+  const ClosedFormResult<D> ex = closed_form_delta(chain, q, qd, cf_points(&p, 1), cfg.braking);
+  ASSERT_EQ(ex.status, Status::Ok);
+  EXPECT_GT(r.delta, 0.0);
+  EXPECT_LE(r.delta, ex.delta);
+  EXPECT_TRUE(ref_free_at(chain, q, qd, *set, cfg, r.delta));
+  EXPECT_TRUE(ref_collides_at(chain, q, qd, *set, cfg, r.delta + std::ldexp(1.0, -31)));
+}
