@@ -132,10 +132,10 @@ Status wire_model(const DhChain<S, N>& chain, const kin_detail::JointArg<S, N>& 
     w.velocity[k] = v;
   }
   // omega_i = sum qd_j w_j over the joints that rotate link i (see WireModel::link_omega).
+  // Running sum: link i adds joint i (if any) to link i-1's sum, in the same order as before.
+  Vec3<S> om = Vec3<S>::Zero();
   for (std::size_t i = 0; i + 1 < w.n_frames; ++i) {  // bound: N + 1
-    Vec3<S> om = Vec3<S>::Zero();
-    const std::size_t nj = i + 1 < n ? i + 1 : n;
-    for (std::size_t j = 0; j < nj; ++j) om += w.joint_axis[j] * qd[Eigen::Index(j)];  // bound: N
+    if (i < n) om += w.joint_axis[i] * qd[Eigen::Index(i)];
     w.link_omega[i] = om;
   }
   for (std::size_t k = 0; k < w.n_frames; ++k) {  // bound: N + 2

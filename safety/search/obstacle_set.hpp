@@ -252,10 +252,11 @@ class ObstacleSet {
     return (S(kMaxShapeRadius) + touch_tol_) * (S(1) + S(4) * eps<S>());
   }
   Status check_common(S margin, ObstacleShape<S>& s) const {
+    // The touch tolerance was checked once by the constructor (a bad one poisons the set, and a
+    // poisoned set never reaches here).
     if (n_ >= kCapacity) return Status::CapacityExceeded;
-    if (!is_finite(margin) || !is_finite(touch_tol_)) return Status::NonFinite;
-    if (margin < S(0) || touch_tol_ < S(0)) return Status::OutOfRange;
-    if (margin > S(kMaxShapeRadius) || touch_tol_ > S(kMaxShapeRadius)) return Status::OutOfRange;
+    if (!is_finite(margin)) return Status::NonFinite;
+    if (margin < S(0) || margin > S(kMaxShapeRadius)) return Status::OutOfRange;
     s.inflate = margin + touch_tol_;
     return is_finite(s.inflate) ? Status::Ok : Status::NonFinite;
   }
