@@ -12,6 +12,13 @@ PACKAGES=(
   libgtest-dev
   libbenchmark-dev
   nlohmann-json3-dev
+  libfcl-dev
+  python3-matplotlib
+  parallel
+  tshark
+  gcc-arm-none-eabi
+  libstdc++-arm-none-eabi-newlib
+  qemu-system-arm
 )
 
 missing=()
