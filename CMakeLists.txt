@@ -24,6 +24,7 @@ set(DZ_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wdouble-promotion -
 set(DZ_SAFETY_FLAGS ${DZ_WARNINGS} -fno-exceptions -fno-rtti)
 
 add_subdirectory(safety)
+add_subdirectory(firmware)
 if(DZ_TARGET_ONLY)
   return()
 endif()
