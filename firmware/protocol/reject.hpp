@@ -41,9 +41,10 @@ enum class Reject : std::uint8_t {
   FragmentBad = 25,      // fragment header invalid (index >= count, wrong CAN ID, short frame)
   FragmentMixed = 26,    // fragment of another cycle while one is being reassembled
   FragmentDuplicate = 27,  // same fragment twice in one cycle
+  FragmentStale = 28,      // a partial PDU older than the reassembly timeout was discarded
 };
 
-inline constexpr std::size_t kRejectCount = 28;  // values 0..27
+inline constexpr std::size_t kRejectCount = 29;  // values 0..28
 inline constexpr std::size_t kRejectSlots = 32;  // counter slots on the wire (Diagnostics)
 static_assert(kRejectCount <= kRejectSlots, "Diagnostics carries one slot per reason");
 
@@ -77,6 +78,7 @@ constexpr const char* to_string(Reject r) {
     case Reject::FragmentBad: return "fragment_bad";
     case Reject::FragmentMixed: return "fragment_mixed";
     case Reject::FragmentDuplicate: return "fragment_duplicate";
+    case Reject::FragmentStale: return "fragment_stale";
   }
   return "unknown";
 }
