@@ -34,7 +34,7 @@ struct LinkConfig {
 enum class LinkState : std::uint8_t {
   Unsynced = 0,  // nothing accepted yet: the first valid PDU synchronises
   Alive = 1,     // last accepted PDU younger than the watchdog
-  Expired = 2,   // watchdog expired: resynchronises on a new session or a later sequence
+  Expired = 2,   // watchdog expired: resynchronises on another session or a later sequence
 };
 
 struct LinkRx {
@@ -44,7 +44,7 @@ struct LinkRx {
   std::uint32_t last_seq = 0;
   std::uint32_t last_ts = 0;        // sender timestamp of the last accepted PDU
   std::uint64_t last_good_us = 0;   // receiver time of the last accepted PDU
-  std::uint64_t delay_excess_us = 0;  // transit delay above the smallest seen since sync
+  std::uint64_t delay_excess_ns = 0;  // transit delay above the smallest seen since sync
   RejectCounters counters;          // [0] accepted, [r] rejected with reason r
   std::uint32_t lost = 0;           // PDUs missing inside accepted gaps
   std::uint32_t watchdog_expiries = 0;
@@ -66,9 +66,9 @@ struct LinkRx {
 
   // Header checks against this link's state (no state change). *gap receives the step.
   Reject check(const Header& h, std::uint64_t now_us, std::uint32_t* gap,
-               std::uint64_t* excess) const {
+               std::uint64_t* excess_ns) const {
     *gap = 0;
-    *excess = 0;
+    *excess_ns = 0;
     if (h.connection_id != cfg.connection_id) return Reject::WrongConnection;
     if (h.type != cfg.type) return Reject::WrongType;
     if (state == LinkState::Unsynced) return Reject::None;
@@ -89,17 +89,18 @@ struct LinkRx {
     if (dts >= 0x80000000u) return Reject::TimestampBackwards;
     // Delay growth: (receiver elapsed - sender elapsed) accumulates the change of transit
     // delay; the drift allowance absorbs the clocks' rate difference; 0 is the new minimum.
-    const std::uint64_t dnow = now_us - last_good_us;
-    const std::uint64_t drift = dnow * cfg.clock_drift_ppm / 1000000u;
-    const std::uint64_t grow = delay_excess_us + dnow;
-    const std::uint64_t shrink = static_cast<std::uint64_t>(dts) + drift;
-    *excess = grow > shrink ? grow - shrink : 0;
-    if (*excess > cfg.max_delay_growth_us) return Reject::Delay;
+    // In nanoseconds, so that a 200 ppm allowance over a 2 ms cycle (400 ns) is not truncated.
+    const std::uint64_t dnow_ns = (now_us - last_good_us) * 1000u;
+    const std::uint64_t drift_ns = (now_us - last_good_us) * cfg.clock_drift_ppm / 1000u;
+    const std::uint64_t grow = delay_excess_ns + dnow_ns;
+    const std::uint64_t shrink = static_cast<std::uint64_t>(dts) * 1000u + drift_ns;
+    *excess_ns = grow > shrink ? grow - shrink : 0;
+    if (*excess_ns > static_cast<std::uint64_t>(cfg.max_delay_growth_us) * 1000u) return Reject::Delay;
     *gap = step;
     return Reject::None;
   }
 
-  void commit(const Header& h, std::uint64_t now_us, std::uint32_t gap, std::uint64_t excess) {
+  void commit(const Header& h, std::uint64_t now_us, std::uint32_t gap, std::uint64_t excess_ns) {
     if (state == LinkState::Alive && gap > 1) {
       const std::uint32_t missing = gap - 1;
       lost = (0xFFFFFFFFu - lost < missing) ? 0xFFFFFFFFu : lost + missing;
@@ -109,7 +110,7 @@ struct LinkRx {
     last_seq = h.sequence;
     last_ts = h.timestamp_us;
     last_good_us = now_us;
-    delay_excess_us = excess;
+    delay_excess_ns = excess_ns;
   }
 };
 
@@ -170,7 +171,7 @@ constexpr bool echo_fresh(std::uint32_t echoed, std::uint32_t last_sent, std::ui
 // Sender side of one connection: fills the header (sequence +1 per PDU, wrapping).
 struct LinkTx {
   std::uint16_t connection_id = 0;
-  std::uint16_t session_id = 0;  // non-zero, new at every start-up (e.g. from a hardware RNG)
+  std::uint16_t session_id = 0;  // non-zero, drawn again at every start-up (e.g. hardware RNG)
   std::uint32_t next_seq = 1;
 
   Header next(std::uint32_t timestamp_us) {

@@ -141,7 +141,7 @@ class CanReassembler {
     Reject verdict = Reject::None;
     if (s.active && now_us - s.started_us > timeout_us_) {
       s.active = false;
-      verdict = Reject::FragmentStale;  // counted; this fragment still starts a new cycle
+      verdict = Reject::FragmentStale;  // counted; this fragment still starts the next cycle
     }
     if (s.active && s.tag != f.data[1]) {
       s.active = false;  // refuse the mixed cycle: the older partial PDU is dropped

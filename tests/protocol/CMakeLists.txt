@@ -1,4 +1,20 @@
 dz_test_area(unit protocol)
-dz_add_test(test_crc_cobs test_crc_cobs.cpp)
-target_include_directories(test_crc_cobs PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_crc_cobs PRIVATE dz_protocol)
+# Protocol tests: codecs, black channel, CAN FD fragmentation, the spec's vectors.
+add_library(dz_protocol_vectors_lib STATIC vectors.cpp)
+target_include_directories(dz_protocol_vectors_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dz_protocol_vectors_lib PUBLIC dz_protocol)
+target_compile_options(dz_protocol_vectors_lib PRIVATE ${DZ_WARNINGS})
+# Prints docs/protocol.md appendix A: build/host-release/tests/protocol/protocol_vectors md
+add_executable(protocol_vectors protocol_vectors.cpp)
+target_link_libraries(protocol_vectors PRIVATE dz_protocol_vectors_lib)
+target_compile_options(protocol_vectors PRIVATE ${DZ_WARNINGS})
+
+foreach(t test_crc_cobs test_pdu test_black_channel test_can_fd)
+  dz_add_test(${t} ${t}.cpp)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${t} PRIVATE dz_protocol)
+endforeach()
+
+dz_add_test(test_vectors test_vectors.cpp)
+target_link_libraries(test_vectors PRIVATE dz_protocol_vectors_lib)
+target_compile_definitions(test_vectors PRIVATE DZ_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")
