@@ -12,6 +12,8 @@ option(DZ_BUILD_SIM "Build the host tools (dz)" ON)
 # Cross builds (toolchain/target-check.sh): only the certified core dz_safety; no tests, host
 # tools, benchmarks or host-only dependencies (libccd, gtest, benchmark, nlohmann-json).
 option(DZ_TARGET_ONLY "Configure only the dz_safety library (cross builds)" OFF)
+# The `fuzz` preset: libFuzzer targets of the protocol decoders (tests/fuzz, docs/fuzzing.md).
+option(DZ_BUILD_FUZZ "Build the libFuzzer targets (clang++ only)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(NOT DZ_TARGET_ONLY)
@@ -27,6 +29,9 @@ add_subdirectory(safety)
 add_subdirectory(firmware)
 if(DZ_TARGET_ONLY)
   return()
+endif()
+if(DZ_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(DZ_BUILD_SIM)
   add_subdirectory(sim)
