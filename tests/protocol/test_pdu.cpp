@@ -429,26 +429,33 @@ TEST(Quantize, ShapesRoundOutwards) {
   // The decoded sphere (float) contains the sent one: |c' - c| + r <= r'.
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> uc(-7.999, 7.999), ur(0.0, 1.9);
+  using LD = long double;
+  auto f = std::make_unique<HumanFramePdu>();
   for (int i = 0; i < 100000; ++i) {
     const double c[1][3] = {{uc(rng), uc(rng), uc(rng)}};
     const double r = ur(rng);
-    auto f = std::make_unique<HumanFramePdu>();
+    f->shape_count = 0;
+    f->point_count = 0;
     ASSERT_EQ(add_shape(*f, ShapeKind::Sphere, 0, 0, c, 1, r), Reject::None);
     const PointWire& p = f->points[0];
-    const float cx = coord_from_wire<float>(p.x_um), cy = coord_from_wire<float>(p.y_um),
-                cz = coord_from_wire<float>(p.z_um);
-    const float rf = radius_from_wire<float>(f->shapes[0].radius_um);
-    const long double dx = cx - static_cast<long double>(c[0][0]);
-    const long double dy = cy - static_cast<long double>(c[0][1]);
-    const long double dz = cz - static_cast<long double>(c[0][2]);
-    ASSERT_LE(std::sqrt(dx * dx + dy * dy + dz * dz) + r, static_cast<long double>(rf)) << i;
+    const LD cx = static_cast<LD>(coord_from_wire<float>(p.x_um));
+    const LD cy = static_cast<LD>(coord_from_wire<float>(p.y_um));
+    const LD cz = static_cast<LD>(coord_from_wire<float>(p.z_um));
+    const LD rf = static_cast<LD>(radius_from_wire<float>(f->shapes[0].radius_um));
+    const LD dx = cx - static_cast<LD>(c[0][0]);
+    const LD dy = cy - static_cast<LD>(c[0][1]);
+    const LD dz = cz - static_cast<LD>(c[0][2]);
+    ASSERT_LE(std::sqrt(dx * dx + dy * dy + dz * dz) + static_cast<LD>(r), rf) << i;
     // And in double, the encoder's own slack suffices without the decoder's.
-    const long double ex = p.x_um * 1e-6L - c[0][0], ey = p.y_um * 1e-6L - c[0][1],
-                      ez = p.z_um * 1e-6L - c[0][2];
-    ASSERT_LE(std::sqrt(ex * ex + ey * ey + ez * ez) + r, f->shapes[0].radius_um * 1e-6L);
+    const LD ex = p.x_um * 1e-6L - static_cast<LD>(c[0][0]);
+    const LD ey = p.y_um * 1e-6L - static_cast<LD>(c[0][1]);
+    const LD ez = p.z_um * 1e-6L - static_cast<LD>(c[0][2]);
+    ASSERT_LE(std::sqrt(ex * ex + ey * ey + ez * ez) + static_cast<LD>(r),
+              f->shapes[0].radius_um * 1e-6L);
   }
+  f->shape_count = 0;
+  f->point_count = 0;
   const double far[1][3] = {{8.0001, 0, 0}};
-  auto f = std::make_unique<HumanFramePdu>();
   EXPECT_EQ(add_shape(*f, ShapeKind::Sphere, 0, 0, far, 1, 0.1), Reject::FieldRange);
   const double ok[1][3] = {{0, 0, 0}};
   EXPECT_EQ(add_shape(*f, ShapeKind::Sphere, 0, 0, ok, 1, std::nan("")), Reject::FieldRange);
