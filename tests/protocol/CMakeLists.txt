@@ -18,3 +18,8 @@ endforeach()
 dz_add_test(test_vectors test_vectors.cpp)
 target_link_libraries(test_vectors PRIVATE dz_protocol_vectors_lib)
 target_compile_definitions(test_vectors PRIVATE DZ_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")
+
+# No-heap proof of the protocol code (the allocation hook of tests/noheap; skips under ASan).
+dz_add_test(test_protocol_noheap test_protocol_noheap.cpp ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp)
+target_include_directories(test_protocol_noheap PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_protocol_noheap PRIVATE dz_protocol)
