@@ -1,5 +1,6 @@
 // Compiles every protocol and black-channel header with the safety flags (host and Cortex-M7)
 // and instantiates each codec, so that every template is checked under -Werror.
+#include "firmware/black_channel/link_diag.hpp"
 #include "firmware/black_channel/receiver.hpp"
 #include "firmware/protocol/can_fd.hpp"
 #include "firmware/protocol/cobs.hpp"

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "firmware/black_channel/link_diag.hpp"
 #include "firmware/black_channel/receiver.hpp"
 #include "firmware/protocol/robot_link.hpp"
 #include "tests/protocol/pdu_test_util.hpp"
@@ -236,6 +237,24 @@ TEST_F(Fixture, PeerRestartIsAcceptedOnlyAfterTheWatchdog) {
   EXPECT_EQ(rx.session, 0x1111);
   // A replay of the old session is now refused.
   EXPECT_EQ(deliver(peer.next()), Reject::SessionChange);
+}
+
+TEST_F(Fixture, CountersGoIntoTheDiagnosticsLinkBlock) {
+  run_good(3);
+  peer.next();
+  now += 2 * kCycleUs;
+  ASSERT_EQ(deliver(peer.next()), Reject::None);
+  auto b = peer.next();
+  b[20] ^= 1;
+  EXPECT_EQ(deliver(b), Reject::CrcMismatch);
+  now += 10 * kCycleUs;
+  EXPECT_FALSE(rx.alive(now));
+  proto::LinkDiag d;
+  fill_link_diag(rx, d);
+  EXPECT_EQ(d.counters[0], 4u);
+  EXPECT_EQ(d.counters[static_cast<int>(Reject::CrcMismatch)], 1u);
+  EXPECT_EQ(d.lost, 1u);
+  EXPECT_EQ(d.watchdog_expiries, 1u);
 }
 
 TEST(Echo, FreshnessOfTheEchoedSequence) {
