@@ -33,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (auto v : rx.counters.n) sum_before += v;
     proto::Header h;
     proto::RobotStatePdu p;
-    const proto::Reject r = bc::receive(rx, data + off, n, now, h, p);
+    // Odd time steps deliver the record as it is, even ones with its CRC made valid.
+    const std::uint8_t* pdu = (data[off - 3] & 1u) ? data + off : fuzz::with_valid_crc(data + off, n);
+    const proto::Reject r = bc::receive(rx, pdu, n, now, h, p);
     ++deliveries;
     off += n;
     std::uint64_t sum = 0;
