@@ -91,7 +91,7 @@ std::vector<Vector> speed_command_vectors() {
      DiagCode::VisionLinkTimeout, 1000, hdr(0x0201, 1000, 2000000, 0x3C5D));
   mk("SC-3: fault, stop category 0, internal mismatch", 0, 1, 0, SafetyState::Fault,
      DiagCode::InternalMismatch, 0xFFFFFFFFu, hdr(0x0201, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFF));
-  mk("SC-4: degraded, delta 1, stop category 2 not requested", 65535, 0, 0, SafetyState::Degraded,
+  mk("SC-4: degraded, delta 1, no stop", 65535, 0, 0, SafetyState::Degraded,
      DiagCode::VisionDegraded, 7, hdr(0x0201, 8, 16000, 0x0001));
   return v;
 }
