@@ -23,3 +23,16 @@ target_compile_definitions(test_vectors PRIVATE DZ_PROTOCOL_DOC="${PROJECT_SOURC
 dz_add_test(test_protocol_noheap test_protocol_noheap.cpp ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp)
 target_include_directories(test_protocol_noheap PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_protocol_noheap PRIVATE dz_protocol)
+
+# The fuzz targets' seed corpora replayed without libFuzzer (tests/fuzz/replay_main.cpp): the
+# properties of each target hold on every committed input, here and under ASan + UBSan.
+foreach(t robot_state speed_command human_frame diagnostics cobs can_reassembly receiver)
+  add_executable(fuzz_replay_${t} ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_${t}.cpp
+                                  ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
+  target_include_directories(fuzz_replay_${t} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_replay_${t} PRIVATE dz_safety_headers)
+  target_compile_options(fuzz_replay_${t} PRIVATE ${DZ_WARNINGS})
+  add_test(NAME fuzz_replay_${t}
+           COMMAND fuzz_replay_${t} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${t})
+  dz_set_test(fuzz_replay_${t} LABELS unit protocol fuzz)
+endforeach()
