@@ -4,7 +4,7 @@
 // sequence and timestamps, last-good time, counters). Time is passed in (now_us, the
 // receiver's monotonic microseconds); nothing here reads a clock.
 //
-// receive() applies, in order: frame checks (pdu.hpp), connection ID, PDU type, watchdog,
+// receive() applies, in order: the length bound of the link's type, frame checks (pdu.hpp), connection ID, PDU type, watchdog,
 // session, sequence, timestamp and delay, payload checks; only a PDU that passes all of them
 // updates the state. Every outcome increments exactly one counter slot (slot 0: accepted).
 #pragma once
@@ -123,7 +123,10 @@ Reject receive(LinkRx& link, const std::uint8_t* bytes, std::size_t n, std::uint
   Reject r = Reject::None;
   std::uint32_t gap = 0;
   std::uint64_t excess = 0;
-  const FrameView f = proto::parse_frame(bytes, n);
+  // Longer than this link's PDU type: refused before any CRC work (bounded cost per call).
+  const bool too_long = n > proto::max_frame_bytes(link.cfg.type);
+  const FrameView f = too_long ? FrameView{Reject::TooLong, {}, nullptr, 0}
+                               : proto::parse_frame(bytes, n);
   r = f.reason;
   if (r == Reject::None) r = link.check(f.header, now_us, &gap, &excess);
   if (r == Reject::None && f.header.type != T::kType) r = Reject::WrongType;

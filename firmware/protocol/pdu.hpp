@@ -76,6 +76,18 @@ constexpr bool payload_length_ok(PduType t, std::size_t len) {
   return false;
 }
 
+// Largest frame of a type: a receiver that expects one type refuses longer input before
+// computing any CRC, so its cost per PDU is bounded by its own type's size (WCET).
+constexpr std::size_t max_frame_bytes(PduType t) {
+  switch (t) {
+    case PduType::RobotState: return kRobotStatePduBytes;
+    case PduType::SpeedCommand: return kSpeedCommandPduBytes;
+    case PduType::Diagnostics: return kDiagnosticsPduBytes;
+    case PduType::HumanFrame: return kHumanFrameMaxPduBytes;
+  }
+  return kMaxPduBytes;
+}
+
 // CRC of a frame: CRC-32C over bytes [0, n) with 0 replaced by 1.
 inline std::uint32_t frame_crc(const std::uint8_t* bytes, std::size_t n) {
   const std::uint32_t c = crc32c(bytes, n);

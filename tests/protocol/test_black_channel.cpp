@@ -157,6 +157,17 @@ TEST_F(Fixture, UnacceptableDelay) {
   }
 }
 
+TEST_F(Fixture, OversizedInputIsRefusedBeforeTheCrc) {
+  run_good(3);
+  std::vector<std::uint8_t> big(proto::kRobotStatePduBytes + 1, 0x5A);
+  now += kCycleUs;
+  EXPECT_EQ(deliver(big), Reject::TooLong);
+  EXPECT_EQ(rx.counters[Reject::TooLong], 1u);
+  // A valid HumanFrame is refused on the RobotState link by its length alone.
+  big.assign(proto::kHumanFrameMinPduBytes + 100, 0x01);
+  EXPECT_EQ(deliver(big), Reject::TooLong);
+}
+
 TEST_F(Fixture, TimestampGoingBackwardsIsRefused) {
   run_good(3);
   peer.clock_us -= 3 * kCycleUs;
