@@ -25,6 +25,7 @@ set(DZ_SAFETY_FLAGS ${DZ_WARNINGS} -fno-exceptions -fno-rtti)
 
 add_subdirectory(safety)
 add_subdirectory(firmware)
+add_subdirectory(hal)
 if(DZ_TARGET_ONLY)
   return()
 endif()

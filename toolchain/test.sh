@@ -14,11 +14,15 @@ phase() {
   echo "test.sh: $what: $((SECONDS - t0)) s"
 }
 # ctest exits 0 on skipped tests. Only host-asan may skip (the no-heap proofs, whose allocation
-# hook is inert under ASan); a skip in host-release fails the run.
+# hook is inert under ASan); a skip in host-release fails the run, with one documented exception:
+# hal_socketcan_live, which skips when the kernel has no PF_CAN / no vcan0 (docs/hal.md).
+allowed_release_skip='hal_socketcan_live'
 run_ctest() {
   local preset="$1" log="build/$1/ctest.log"
   ctest --preset "$preset" -j"$jobs" 2>&1 | tee "$log"
-  if [ "$preset" = host-release ] && grep -q "tests did not run" "$log"; then
+  if [ "$preset" = host-release ] &&
+     sed -n '/tests did not run/,$p' "$log" | grep -E '^[[:space:]]*[0-9]+ - ' |
+       grep -vqE "^[[:space:]]*[0-9]+ - (${allowed_release_skip}) \(Skipped\)\$"; then
     echo "test.sh: host-release skipped a test (see the list above): every test must run here" >&2
     return 1
   fi
