@@ -23,7 +23,7 @@ struct CanOverDatagramCounters {
   std::uint32_t bad_frame = 0;
   std::uint32_t truncated = 0;
   std::uint32_t trailing_bytes = 0;
-  std::uint32_t oversize_rx = 0;  // datagram longer than kMaxDatagramBytes
+  std::uint32_t oversize_rx = 0;  // datagram longer than kCannelloniMaxDatagramBytes
   std::uint32_t rx_seq_gaps = 0;  // seq_no not previous + 1 (cannelloni itself never checks)
   std::uint32_t datagrams_tx = 0;
   std::uint32_t frames_tx = 0;
@@ -148,7 +148,7 @@ class CanOverDatagram final : public CanTransport {
   DatagramTransport& link_;
   CannelloniWriter writer_;
   std::uint8_t tx_seq_ = 0;
-  std::uint8_t rx_buf_[kMaxDatagramBytes] = {};
+  std::uint8_t rx_buf_[kCannelloniMaxDatagramBytes] = {};
   std::size_t rx_len_ = 0;
   std::size_t rx_pos_ = 0;
   std::size_t rx_left_ = 0;

@@ -28,9 +28,12 @@ inline constexpr std::uint8_t kCannelloniFdLenBit = 0x80;
 inline constexpr std::uint8_t kLinuxCanFdBrs = 0x01;
 inline constexpr std::uint8_t kLinuxCanFdEsi = 0x02;
 inline constexpr std::uint8_t kLinuxCanFdFdf = 0x04;
-// Most frames one datagram of kMaxDatagramBytes can hold (every frame takes at least 5 bytes).
+// Datagram size we build and accept: one unfragmented Ethernet frame, the size a cannelloni peer
+// on a 1500-byte MTU link fills its datagrams to. A longer one is dropped and counted.
+inline constexpr std::size_t kCannelloniMaxDatagramBytes = kEthernetDatagramBytes;
+// Most frames one such datagram can hold (every frame takes at least 5 bytes).
 inline constexpr std::size_t kCannelloniMaxFrames =
-    (kMaxDatagramBytes - kCannelloniHeaderBytes) / kCannelloniMinFrameBytes;
+    (kCannelloniMaxDatagramBytes - kCannelloniHeaderBytes) / kCannelloniMinFrameBytes;
 
 // Bytes `f` takes inside a datagram.
 constexpr std::size_t cannelloni_frame_bytes(const CanFrame& f) {
@@ -52,7 +55,7 @@ inline std::uint32_t get_be32(const std::uint8_t* p) {
 }
 }  // namespace detail
 
-// Builds one DATA datagram in a fixed buffer of kMaxDatagramBytes.
+// Builds one DATA datagram in a fixed buffer of kCannelloniMaxDatagramBytes.
 class CannelloniWriter {
  public:
   // Starts a new datagram with sequence number `seq_no` and no frames.
@@ -69,7 +72,7 @@ class CannelloniWriter {
   Status append(const CanFrame& f) {
     if (can_frame_check(f) != Status::Ok) return Status::InvalidArgument;
     const std::size_t need = cannelloni_frame_bytes(f);
-    if (size_ + need > kMaxDatagramBytes || count_ >= kCannelloniMaxFrames) return Status::Full;
+    if (size_ + need > kCannelloniMaxDatagramBytes || count_ >= kCannelloniMaxFrames) return Status::Full;
     std::uint8_t* p = buf_ + size_;
     std::uint32_t id = f.id;
     if ((f.flags & kCanFlagExtended) != 0) id |= kLinuxCanEffFlag;
@@ -99,7 +102,7 @@ class CannelloniWriter {
     buf_[3] = static_cast<std::uint8_t>(count_ >> 8);
     buf_[4] = static_cast<std::uint8_t>(count_);
   }
-  std::uint8_t buf_[kMaxDatagramBytes] = {};
+  std::uint8_t buf_[kCannelloniMaxDatagramBytes] = {};
   std::size_t count_ = 0;
   std::size_t size_ = kCannelloniHeaderBytes;
 };

@@ -7,9 +7,13 @@
 
 namespace dz::hal {
 
-// Largest datagram payload any HAL datagram transport carries: 1500-byte Ethernet MTU minus the
-// 20-byte IPv4 and 8-byte UDP headers, so no datagram is ever IP-fragmented.
-inline constexpr std::size_t kMaxDatagramBytes = 1472;
+// Largest datagram payload any HAL datagram transport carries: the UDP/IPv4 maximum (65 535 -
+// 20 IPv4 header - 8 UDP header). The largest PDU of docs/protocol.md (a full HumanFrame,
+// 40 988 bytes) fits; above the 1472 bytes of one Ethernet frame the IP layer fragments it, and a
+// lost fragment loses the whole datagram (a loss the black channel detects).
+inline constexpr std::size_t kMaxDatagramBytes = 65507;
+// Largest datagram that is never IP-fragmented on Ethernet: 1500-byte MTU - 20 - 8.
+inline constexpr std::size_t kEthernetDatagramBytes = 1472;
 
 // A connectionless, message-preserving endpoint bound to one configured peer. Every call does at
 // most one OS/driver transfer and never waits.

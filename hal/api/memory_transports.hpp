@@ -131,7 +131,8 @@ class MemoryDatagramEndpoint final : public DatagramTransport,
     return Status::Ok;
   }
 };
-template <std::size_t Depth, std::size_t MaxBytes = kMaxDatagramBytes>
+// MaxBytes: longest datagram carried (storage is Depth * MaxBytes per direction).
+template <std::size_t Depth, std::size_t MaxBytes>
 using MemoryDatagramLink =
     MemoryPair<MemoryDatagramEndpoint<Depth, MaxBytes>, Ring<StoredDatagram<MaxBytes>, Depth>>;
 

@@ -81,7 +81,7 @@ std::vector<CanFrame> hand_frames() {
 }
 
 TEST(Cannelloni, HandWrittenDatagramDecodesExactly) {
-  MemoryDatagramLink<4> link;
+  MemoryDatagramLink<4, kCannelloniMaxDatagramBytes> link;
   CanOverDatagram can(link.b());
   ASSERT_EQ(link.a().send(kHandDatagram.data(), kHandDatagram.size()), Status::Ok);
   const auto want = hand_frames();
@@ -141,7 +141,7 @@ TEST(Cannelloni, EveryRejectReasonDropsTheWholeDatagram) {
       {huge_count, &CanOverDatagramCounters::truncated},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    MemoryDatagramLink<4> link;
+    MemoryDatagramLink<4, kCannelloniMaxDatagramBytes> link;
     CanOverDatagram can(link.b());
     ASSERT_EQ(link.a().send(cases[i].bytes.data(), cases[i].bytes.size()), Status::Ok);
     CanFrame f;
@@ -156,7 +156,7 @@ TEST(Cannelloni, ErrorFramesAreSkippedAndCounted) {
   const Bytes d = {0x02, 0x00, 0x00, 0x00, 0x02, 0x20, 0x00, 0x00, 0x04,
                    0x08, 0,    0,    0,    0,    0,    0,    0,    0,  // ERR frame, len 8
                    0x00, 0x00, 0x00, 0x42, 0x01, 0x99};
-  MemoryDatagramLink<4> link;
+  MemoryDatagramLink<4, kCannelloniMaxDatagramBytes> link;
   CanOverDatagram can(link.b());
   ASSERT_EQ(link.a().send(d.data(), d.size()), Status::Ok);
   CanFrame f;
@@ -167,7 +167,7 @@ TEST(Cannelloni, ErrorFramesAreSkippedAndCounted) {
 }
 
 TEST(CanOverDatagram, BatchesUntilFlushAndSplitsFullDatagrams) {
-  MemoryDatagramLink<8> link;
+  MemoryDatagramLink<8, kCannelloniMaxDatagramBytes> link;
   CanOverDatagram tx(link.a());
   CanOverDatagram rx(link.b());
   // 64-byte FD frames take 70 bytes: (1472 - 5) / 70 = 20 per datagram.
@@ -192,7 +192,7 @@ TEST(CanOverDatagram, BatchesUntilFlushAndSplitsFullDatagrams) {
 }
 
 TEST(CanOverDatagram, FullLinkReportsAndCountsNeverPartial) {
-  MemoryDatagramLink<1> link;
+  MemoryDatagramLink<1, kCannelloniMaxDatagramBytes> link;
   CanOverDatagram tx(link.a());
   ASSERT_EQ(tx.send(make_frame(1, 0, 8, 1)), Status::Ok);
   ASSERT_EQ(tx.flush(), Status::Ok);
@@ -215,19 +215,18 @@ TEST(CanOverDatagram, FullLinkReportsAndCountsNeverPartial) {
   EXPECT_EQ(rx.counters().rx_seq_gaps, 1u);  // the lost datagrams show as a seq_no gap
 }
 
-TEST(CanOverDatagram, OversizeDatagramCounted) {
-  MemoryDatagramLink<2, 64> link;
+TEST(CanOverDatagram, OversizeDatagramDroppedAndCounted) {
+  MemoryDatagramLink<2, 2000> link;
   CanOverDatagram rx(link.b());
-  Bytes big(64, 0x01);
+  const Bytes big(kCannelloniMaxDatagramBytes + 1, 0x01);
   ASSERT_EQ(link.a().send(big.data(), big.size()), Status::Ok);
-  // CanOverDatagram reads with kMaxDatagramBytes; to exercise TooLarge read with a small cap:
-  std::uint8_t small[8];
-  std::size_t n = 99;
-  EXPECT_EQ(link.b().receive(small, sizeof small, n), Status::TooLarge);
-  EXPECT_EQ(n, 0u);
-  std::uint8_t buf[64];
-  EXPECT_EQ(link.b().receive(buf, sizeof buf, n), Status::Empty);  // dropped whole
-  EXPECT_EQ(link.a().send(big.data(), 65), Status::TooLarge);
+  ASSERT_EQ(link.a().send(kHandDatagram.data(), kHandDatagram.size()), Status::Ok);
+  CanFrame f;
+  EXPECT_EQ(rx.receive(f), Status::TooLarge);
+  EXPECT_EQ(rx.counters().oversize_rx, 1u);
+  ASSERT_EQ(rx.receive(f), Status::Ok);  // the next datagram is read whole
+  EXPECT_EQ(f.id, 0x123u);
+  EXPECT_EQ(link.a().send(big.data(), 2001), Status::TooLarge);
 }
 
 TEST(MemoryCanBus, QueuesBothWaysAndReportsFull) {
