@@ -18,3 +18,15 @@ template class MemoryStreamEndpoint<64>;
 template class MemoryPair<MemoryCanEndpoint<4>, Ring<CanFrame, 4>>;
 template class CobsLink<256>;
 }  // namespace dz::hal
+
+// Emits the non-template inline code too (odr-used), so that it is compiled for the target.
+namespace dz::hal {
+Status check_can_over_datagram(DatagramTransport& link, CanFrame& frame) {
+  CanOverDatagram can(link);
+  Status s = can.send(frame);
+  if (s == Status::Ok) s = can.flush();
+  if (s == Status::Ok) s = can.receive(frame);
+  return s;
+}
+Status check_clock(ManualClock& clock, MonotonicTime& t) { return clock.now(t); }
+}  // namespace dz::hal
