@@ -187,8 +187,8 @@ local E = {
 dz.experts = { E.crc, E.crc_zero, E.all_zero, E.malformed, E.range, E.repeat_, E.gap, E.old,
                E.session, E.fragment, E.stop }
 
-dz.prefs.udp_ports = Pref.range("UDP ports", "30001-30003",
-                                "UDP ports carrying one dangerzone PDU per datagram", 65535)
+dz.prefs.udp_ports = Pref.range("UDP ports", "30101-30104",
+                                "UDP ports carrying one dangerzone PDU per datagram (docs/protocol.md 7.2 defaults)", 65535)
 dz.prefs.can_base = Pref.uint("CAN base ID", 0x100, "CAN ID of SpeedCommand fragment 0")
 
 ----------------------------------------------------------------------------------------------

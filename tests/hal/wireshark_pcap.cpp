@@ -21,9 +21,13 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 using namespace dz::proto;
 
-constexpr std::uint16_t kRobotPort = 30001;     // robot controller
-constexpr std::uint16_t kSafetyPort = 30002;    // safety co-processor
-constexpr std::uint16_t kVisionPort = 30003;    // vision unit
+// docs/protocol.md 7.2 suggested defaults: RobotState to 30101 (safety listens), SpeedCommand
+// and Diagnostics to 30102 / 30104 (robot or peer listens), HumanFrame to 30103.
+constexpr std::uint16_t kRobotStatePort = 30101;
+constexpr std::uint16_t kSpeedCommandPort = 30102;
+constexpr std::uint16_t kHumanFramePort = 30103;
+constexpr std::uint16_t kDiagnosticsPort = 30104;
+constexpr std::uint16_t kEphemeral = 40000;  // senders' source port
 constexpr std::uint16_t kCannelloni = dz::hal::kCannelloniDefaultPort;
 
 void put16be(Bytes& b, std::size_t at, std::uint16_t v) {
@@ -147,8 +151,7 @@ HumanFramePdu& human_frame() {
   };
   add(ShapeKind::Sphere, 1, 0, 120000, {{1500000, -250000, 1700000}});
   add(ShapeKind::Capsule, 1, 3, 60000, {{1400000, 0, 1300000}, {1450000, 100000, 1000000}});
-  add(ShapeKind::Polytope, 2, 9, 0,
-      {{0, 0, 0}, {100000, 0, 0}, {0, 100000, 0}, {0, 0, 100000}});
+  add(ShapeKind::Polytope, 2, 9, 0, {{0, 0, 0}, {100000, 0, 0}, {0, 100000, 0}, {0, 0, 100000}});
   return f;
 }
 
@@ -168,8 +171,8 @@ Bytes cannelloni(std::uint8_t seq, const std::vector<CanFdFrame>& frames) {
 
 std::vector<CanFdFrame> fragments(const Bytes& pdu) {
   std::vector<CanFdFrame> out(kCanMaxFragments);
-  const std::size_t n = can_fragment(pdu.data(), pdu.size(), kCanDefaultBaseId, out.data(),
-                                     out.size());
+  const std::size_t n =
+      can_fragment(pdu.data(), pdu.size(), kCanDefaultBaseId, out.data(), out.size());
   if (n == 0) std::exit(1);
   out.resize(n);
   return out;
@@ -189,12 +192,15 @@ int main(int argc, char** argv) {
   }
   const std::uint16_t kRs = 0x0101, kSc = 0x0102, kHf = 0x0201, kDg = 0x0103;
   const std::uint16_t session = 0x5A5A;
-  auto robot = [&](const Bytes& b) { pcap.record(udp_packet(kRobotPort, kSafetyPort, b)); };
-  auto safety = [&](const Bytes& b) { pcap.record(udp_packet(kSafetyPort, kRobotPort, b)); };
+  auto robot = [&](const Bytes& b) { pcap.record(udp_packet(kEphemeral, kRobotStatePort, b)); };
+  auto safety = [&](const Bytes& b) {
+    pcap.record(
+        udp_packet(kEphemeral, b.empty() || b[0] != 4 ? kSpeedCommandPort : kDiagnosticsPort, b));
+  };
   // 1-3: good UDP robot link and vision link.
   robot(encode(header(kRs, 1, 1000, session), robot_state(0)));
   safety(encode(header(kSc, 1, 1500, 0x1234), speed_command(40000, 1)));
-  pcap.record(udp_packet(kVisionPort, kSafetyPort,
+  pcap.record(udp_packet(kEphemeral, kHumanFramePort,
                          encode(header(kHf, 7, 900000, 0x0777), human_frame())));
   // 4: good RobotState seq 2.
   robot(encode(header(kRs, 2, 3000, session), robot_state(1)));
