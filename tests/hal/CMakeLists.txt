@@ -6,7 +6,7 @@ dz_add_test(test_hal_api test_hal_api.cpp)
 target_link_libraries(test_hal_api PRIVATE dz_hal_api)
 
 dz_add_test(test_hal_host test_hal_host.cpp)
-target_link_libraries(test_hal_host PRIVATE dz_hal_host)
+target_link_libraries(test_hal_host PRIVATE dz_hal_host dz_safety_headers)
 
 # Needs a kernel with PF_CAN and a CAN FD interface (DZ_TEST_CAN_IFACE, default vcan0). Without
 # them it skips with the reason (exit 77, ctest "Skipped"); toolchain/test.sh accepts exactly

@@ -7,8 +7,12 @@
 #include <sys/socket.h>
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
+#include "firmware/protocol/can_fd.hpp"
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/robot_link.hpp"
 #include "hal/api/can_over_datagram.hpp"
 #include "hal/api/cobs_link.hpp"
 #include "hal/host/fd_stream.hpp"
@@ -189,6 +193,101 @@ TEST(CanOverUdp, EndToEndBetweenTwoEndpoints) {
   EXPECT_EQ(safety.counters().frames_rx, 8u);
   EXPECT_EQ(safety.counters().rx_seq_gaps, 0u);
   EXPECT_EQ(robot.counters().datagrams_tx, 2u);
+}
+
+// The robot link's CAN path end to end: a RobotState PDU (docs/protocol.md) cut into CAN FD
+// fragments, sent in reverse ID order (as cannelloni -s may deliver them) through CAN over UDP on
+// 127.0.0.1, reassembled and decoded on the other side into the same PDU; the SpeedCommand reply
+// comes back the same way.
+TEST(CanOverUdp, RobotLinkPdusThroughFragmentsAndReassembly) {
+  using namespace dz::proto;
+  UdpPair p;
+  CanOverDatagram robot(p.b);
+  CanOverDatagram safety(p.a);
+  RobotStatePdu rs;
+  rs.joint_count = 7;
+  rs.status = ControllerStatus::Running;
+  rs.applied_delta = 65535;
+  rs.echo_command_sequence = 41;
+  for (int i = 0; i < 7; ++i) {
+    rs.q_urad[i] = (i % 2 == 0 ? 1 : -1) * 1000000 * i;
+    rs.qd_n_urad_s[i] = 250000 * i;
+  }
+  Header h;
+  h.connection_id = 0x0101;
+  h.sequence = 42;
+  h.timestamp_us = 123456;
+  h.session_id = 0x5A5A;
+  std::uint8_t pdu[kRobotStatePduBytes];
+  ASSERT_EQ(encode_pdu(h, rs, pdu, sizeof pdu), kRobotStatePduBytes);
+  CanFdFrame frags[kCanMaxFragments];
+  const std::size_t n = can_fragment(pdu, sizeof pdu, kCanDefaultBaseId, frags, kCanMaxFragments);
+  ASSERT_EQ(n, 2u);
+  for (std::size_t k = n; k-- > 0;) {  // bound: n fragments
+    CanFrame f;
+    f.id = frags[k].id;
+    f.flags = kCanFlagFd | kCanFlagBrs;
+    f.len = frags[k].len;
+    std::memcpy(f.data, frags[k].data, f.len);
+    ASSERT_EQ(robot.send(f), Status::Ok);
+  }
+  ASSERT_EQ(robot.flush(), Status::Ok);
+  CanReassembler reassembler;
+  bool complete = false;
+  for (std::size_t k = 0; k < n; ++k) {  // bound: n fragments
+    CanFrame got;
+    ASSERT_EQ(until_not_empty(p.a.fd(), [&] { return safety.receive(got); }), Status::Ok);
+    CanFdFrame cf;
+    cf.id = got.id;
+    cf.len = got.len;
+    std::memcpy(cf.data, got.data, got.len);
+    ASSERT_EQ(reassembler.push(cf, 1000u + k, &complete), Reject::None);
+    EXPECT_EQ(complete, k + 1 == n);
+  }
+  ASSERT_TRUE(complete);
+  ASSERT_EQ(reassembler.pdu_size(), kRobotStatePduBytes);
+  EXPECT_EQ(Bytes(reassembler.pdu(), reassembler.pdu() + kRobotStatePduBytes),
+            Bytes(pdu, pdu + kRobotStatePduBytes));
+  Header hd;
+  RobotStatePdu back;
+  ASSERT_EQ(decode_pdu(reassembler.pdu(), reassembler.pdu_size(), hd, back), Reject::None);
+  EXPECT_EQ(hd.sequence, 42u);
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(back.q_urad[i], rs.q_urad[i]);
+    EXPECT_EQ(back.qd_n_urad_s[i], rs.qd_n_urad_s[i]);
+  }
+
+  SpeedCommandPdu sc;
+  sc.delta = 30000;
+  sc.stop_request = 0;
+  sc.safety_state = SafetyState::Run;
+  sc.echo_robot_sequence = hd.sequence;
+  Header hs = h;
+  hs.connection_id = 0x0102;
+  hs.sequence = 7;
+  std::uint8_t reply[kSpeedCommandPduBytes];
+  ASSERT_EQ(encode_pdu(hs, sc, reply, sizeof reply), kSpeedCommandPduBytes);
+  ASSERT_EQ(can_fragment(reply, sizeof reply, kCanDefaultBaseId, frags, kCanMaxFragments), 1u);
+  CanFrame f;
+  f.id = frags[0].id;
+  f.flags = kCanFlagFd;
+  f.len = frags[0].len;
+  std::memcpy(f.data, frags[0].data, f.len);
+  ASSERT_EQ(safety.send(f), Status::Ok);
+  ASSERT_EQ(safety.flush(), Status::Ok);
+  CanFrame got;
+  ASSERT_EQ(until_not_empty(p.b.fd(), [&] { return robot.receive(got); }), Status::Ok);
+  CanFdFrame cf;
+  cf.id = got.id;
+  cf.len = got.len;
+  std::memcpy(cf.data, got.data, got.len);
+  CanReassembler robot_side;
+  ASSERT_EQ(robot_side.push(cf, 2000, &complete), Reject::None);
+  ASSERT_TRUE(complete);
+  SpeedCommandPdu sc_back;
+  ASSERT_EQ(decode_pdu(robot_side.pdu(), robot_side.pdu_size(), hd, sc_back), Reject::None);
+  EXPECT_EQ(sc_back.delta, 30000);
+  EXPECT_EQ(sc_back.echo_robot_sequence, 42u);
 }
 
 TEST(CanOverUdp, ForeignSourceIsNotReceived) {
