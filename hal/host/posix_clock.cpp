@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <cerrno>
 #include <cstdint>
 
 namespace dz::hal::host {
@@ -14,4 +15,18 @@ Status PosixMonotonicClock::now(MonotonicTime& out) {
   return guard_.accept(us, out);
 }
 
+}  // namespace dz::hal::host
+
+namespace dz::hal::host {
+Status sleep_until(MonotonicTime deadline) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(deadline.us / 1000000u);
+  ts.tv_nsec = static_cast<long>((deadline.us % 1000000u) * 1000u);
+  int r = 0;
+  for (int i = 0; i < 1000; ++i) {  // bound: 1000 signal interruptions
+    r = ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    if (r != EINTR) break;
+  }
+  return r == 0 ? Status::Ok : Status::ClockFault;
+}
 }  // namespace dz::hal::host

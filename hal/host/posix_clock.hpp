@@ -14,3 +14,10 @@ class PosixMonotonicClock final : public MonotonicClock {
 };
 
 }  // namespace dz::hal::host
+
+namespace dz::hal::host {
+// Sleeps until the absolute CLOCK_MONOTONIC time `deadline` (clock_nanosleep TIMER_ABSTIME; the
+// host cycle keeps its period with absolute deadlines). Ok, or ClockFault if the call failed.
+// Returns at once for a deadline in the past. Only for the host's cycle loop, never inside it.
+Status sleep_until(MonotonicTime deadline);
+}  // namespace dz::hal::host

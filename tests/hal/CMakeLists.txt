@@ -8,6 +8,9 @@ target_link_libraries(test_hal_api PRIVATE dz_hal_api)
 dz_add_test(test_hal_host test_hal_host.cpp)
 target_link_libraries(test_hal_host PRIVATE dz_hal_host dz_safety_headers)
 
+dz_add_test(test_hal_transport_spec test_hal_transport_spec.cpp)
+target_link_libraries(test_hal_transport_spec PRIVATE dz_hal_host)
+
 # Needs a kernel with PF_CAN and a CAN FD interface (DZ_TEST_CAN_IFACE, default vcan0). Without
 # them it skips with the reason (exit 77, ctest "Skipped"); toolchain/test.sh accepts exactly
 # this one skip in host-release. docs/hal.md, "SocketCAN live test".
