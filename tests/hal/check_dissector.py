@@ -2,7 +2,8 @@
 """ctest hal_wireshark_dissector: writes the test capture (hal_wireshark_pcap, PDUs from the
 protocol's encoders), decodes it with tshark and sim/wireshark/dangerzone.lua, and asserts the
 decoded field values of every frame and that expert info flags each corrupted frame (severity
-error or warning) and no good one. Exit 0 on success, 1 with the differences otherwise.
+error or warning) and no good one; the hex vectors of docs/protocol.md appendix A decode with
+their type, a good CRC and no error. Exit 0 on success, 1 with the differences otherwise.
 As root, Debian's tshark 4.0 loads -X lua_script without any -o option or environment change
 (it prints a "Running as user root" warning only). Bounded: tshark gets 30 s."""
 import argparse
@@ -74,7 +75,13 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--tshark", default="tshark")
     a = ap.parse_args()
-    subprocess.run([a.pcap_tool, a.out], check=True, timeout=30)
+    gen = subprocess.run([a.pcap_tool, a.out], check=True, timeout=30, capture_output=True,
+                         text=True)
+    # The spec's vectors (docs/protocol.md appendix A), appended by the tool: "vector N TYPE NAME".
+    vectors = {}
+    for line in gen.stdout.splitlines():
+        _, n, t, name = line.split(" ", 3)
+        vectors[int(n)] = (t, name)
     cmd = [a.tshark, "-n", "-X", "lua_script:" + a.lua, "-r", a.out, "-T", "fields",
            "-E", "separator=/t", "-E", "aggregator=|", "-E", "occurrence=a"]
     for f in FIELDS:
@@ -92,8 +99,22 @@ def main():
         cols += [""] * (len(FIELDS) - len(cols))
         rows[int(cols[0])] = dict(zip(FIELDS, cols))
     errors = []
-    if sorted(rows) != sorted(EXPECT):
-        errors.append(f"frames {sorted(rows)}, expected {sorted(EXPECT)}")
+    if len(vectors) < 12:
+        errors.append(f"only {len(vectors)} spec vectors in the capture")
+    if sorted(rows) != sorted(list(EXPECT) + list(vectors)):
+        errors.append(f"frames {sorted(rows)}, expected {sorted(EXPECT)} + vectors")
+    # Every spec vector: its type, a good CRC, no error-severity expert info (a sequence
+    # warning between vectors of one connection is allowed: they are not one stream).
+    for n, (t, name) in vectors.items():
+        got = rows.get(n, {})
+        sev = [int(s) for s in got.get("_ws.expert.severity", "").split("|") if s]
+        if got.get("dangerzone.type") != t or got.get("dangerzone.crc.status") != "good" or \
+                any(s >= SEVERITY_ERROR for s in sev):
+            errors.append(f"spec vector {name!r} (frame {n}): type {got.get('dangerzone.type')}, "
+                          f"CRC {got.get('dangerzone.crc.status')}, severities {sev}")
+    sc1 = [n for n, (_, name) in vectors.items() if name.startswith("SC-1")]
+    if not sc1 or rows.get(sc1[0], {}).get("dangerzone.sc.delta") != "32767":
+        errors.append("spec vector SC-1: delta is not floor(0.5 * 65535) = 32767")
     for n, (want, corrupted) in EXPECT.items():
         got = rows.get(n, {})
         for k, v in want.items():
@@ -109,7 +130,8 @@ def main():
                           f"lacks {msg!r}")
     for e in errors:
         print("FAIL", e)
-    print(f"hal_wireshark_dissector: {len(EXPECT)} frames, {len(errors)} differences")
+    print(f"hal_wireshark_dissector: {len(EXPECT)} frames + {len(vectors)} spec vectors, "
+          f"{len(errors)} differences")
     return 1 if errors else 0
 
 

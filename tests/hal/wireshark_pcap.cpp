@@ -2,11 +2,14 @@
 // sim/wireshark/dangerzone.lua (check_dissector.py asserts the result). PDUs come from the
 // protocol's own encoders (firmware/protocol), CAN frames from the HAL's cannelloni writer
 // (hal/api/cannelloni.hpp); the pcap framing (Ethernet / IPv4 / UDP) is written here.
-// Usage: hal_wireshark_pcap OUT.pcap. Each record's role is listed in check_dissector.py.
+// Usage: hal_wireshark_pcap OUT.pcap. Each record's role is listed in check_dissector.py; after
+// them come the hex vectors of docs/protocol.md appendix A (tests/protocol/vectors_hex.inc), one
+// per UDP datagram, each announced on stdout as "vector FRAME TYPE NAME".
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "firmware/protocol/can_fd.hpp"
@@ -17,6 +20,14 @@
 #include "hal/api/cannelloni.hpp"
 
 namespace {
+
+struct Committed {
+  const char* name;
+  const char* hex;
+};
+const Committed kSpecVectors[] = {
+#include "tests/protocol/vectors_hex.inc"
+};
 
 using Bytes = std::vector<std::uint8_t>;
 using namespace dz::proto;
@@ -254,5 +265,17 @@ int main(int argc, char** argv) {
   r[kHeaderBytes + 3] = 3;
   put_u32_le(&r[r.size() - 4], frame_crc(r.data(), r.size() - 4));
   safety(r);
+  // 18...: the spec's vectors, verbatim.
+  int frame = 17;
+  for (const Committed& vec : kSpecVectors) {
+    Bytes b;
+    for (const char* h = vec.hex; h[0] != 0 && h[1] != 0; h += 2) {
+      b.push_back(static_cast<std::uint8_t>(std::strtoul(std::string(h, 2).c_str(), nullptr, 16)));
+    }
+    const std::uint16_t ports[5] = {0, kRobotStatePort, kSpeedCommandPort, kHumanFramePort,
+                                    kDiagnosticsPort};
+    pcap.record(udp_packet(kEphemeral, b.empty() || b[0] > 4 ? 1 : ports[b[0]], b));
+    std::printf("vector %d %d %s\n", ++frame, b.empty() ? 0 : b[0], vec.name);
+  }
   return 0;
 }
