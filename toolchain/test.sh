@@ -20,9 +20,11 @@ allowed_release_skip='hal_socketcan_live'
 run_ctest() {
   local preset="$1" log="build/$1/ctest.log"
   ctest --preset "$preset" -j"$jobs" 2>&1 | tee "$log"
-  if [ "$preset" = host-release ] &&
-     sed -n '/tests did not run/,$p' "$log" | grep -E '^[[:space:]]*[0-9]+ - ' |
-       grep -vqE "^[[:space:]]*[0-9]+ - (${allowed_release_skip}) \(Skipped\)\$"; then
+  local skipped disallowed
+  skipped=$(sed -n '/tests did not run/,$p' "$log" | grep -E '^[[:space:]]*[0-9]+ - ' || true)
+  disallowed=$(printf '%s\n' "$skipped" |
+    grep -vE "^[[:space:]]*[0-9]+ - (${allowed_release_skip}) \(Skipped\)\$" | grep -c . || true)
+  if [ "$preset" = host-release ] && [ "$disallowed" -gt 0 ]; then
     echo "test.sh: host-release skipped a test (see the list above): every test must run here" >&2
     return 1
   fi
