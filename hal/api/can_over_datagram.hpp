@@ -67,9 +67,12 @@ class CanOverDatagram final : public CanTransport {
   // One frame of the current datagram; when it is used up, takes the next datagram (at most one
   // datagram receive per call). A malformed datagram is dropped whole and reported as Malformed.
   Status receive(CanFrame& frame) override {
+    bool took = false;
     for (std::size_t attempt = 0; attempt < kCanOverDatagramFramesPerCall; ++attempt) {
       // bound: kCanOverDatagramFramesPerCall (skips at most that many error frames)
       if (rx_left_ == 0) {
+        if (took) return Status::Empty;  // one datagram receive per call at most
+        took = true;
         const Status s = take_datagram();
         if (s != Status::Ok) return s;
         if (rx_left_ == 0) return Status::Empty;  // a valid datagram of zero frames

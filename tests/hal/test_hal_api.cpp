@@ -164,6 +164,16 @@ TEST(Cannelloni, ErrorFramesAreSkippedAndCounted) {
   EXPECT_EQ(f.id, 0x42u);
   EXPECT_EQ(f.data[0], 0x99);
   EXPECT_EQ(can.counters().error_frames_rx, 1u);
+  // A datagram of error frames only: the call that reads it returns Empty without reading the
+  // next datagram (one datagram receive per call); the next call delivers the next one.
+  const Bytes only_err = {0x02, 0x00, 0x01, 0x00, 0x01, 0x20, 0x00, 0x00, 0x04, 0x00};
+  ASSERT_EQ(link.a().send(only_err.data(), only_err.size()), Status::Ok);
+  ASSERT_EQ(link.a().send(d.data(), d.size()), Status::Ok);
+  EXPECT_EQ(can.receive(f), Status::Empty);
+  EXPECT_EQ(can.counters().datagrams_rx, 2u);
+  ASSERT_EQ(can.receive(f), Status::Ok);
+  EXPECT_EQ(f.id, 0x42u);
+  EXPECT_EQ(can.counters().datagrams_rx, 3u);
 }
 
 TEST(CanOverDatagram, BatchesUntilFlushAndSplitsFullDatagrams) {
