@@ -18,6 +18,7 @@
 #include "safety/search/braking.hpp"
 #include "safety/search/clearance.hpp"
 #include "safety/search/obstacle_set.hpp"
+#include "safety/search/search_workspace.hpp"
 #include "safety/search/zone_policies.hpp"
 
 namespace dz {
@@ -141,7 +142,7 @@ S segment_obstacle_distance(const LinkState<S>& l, const ObstacleSet<S>& set, in
 template <class S, std::size_t N, class Zone>
 DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                           const JointVector<S, N>& qd_n, const ObstacleSet<S>& set,
-                          const SearchConfig<S>& cfg, Zone& zone) {
+                          const SearchConfig<S>& cfg, Zone& zone, SearchWorkspace& ws) {
   static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
   static_assert(kMaxShapes <= 65536, "candidate indices are 16-bit");
   DeltaResult<S> res;  // status InvalidArgument, delta 0
@@ -190,14 +191,14 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   S beta[N + 1];
   int hit_of[N + 1];
   S current_min = S(1);
-  std::uint16_t cand[kMaxShapes];
+  std::uint16_t* const cand = ws.cand;
   std::uint32_t calls = 0;
-  // Warm-start tables (zone_policies.hpp): `cur` for the link being searched, `best` keeps the
-  // table of the link with the smallest bisection result so far (the separation pass uses it).
+  // Warm-start tables (zone_policies.hpp, in the caller's workspace): `cur` for the link being
+  // searched, `best` keeps the table of the link with the smallest bisection result so far (the
+  // separation pass uses it).
   const bool warm = Zone::kWarm && cfg.warm_start;
-  WarmEntry warm_tab[2][Zone::kWarm ? kMaxShapes : 1];
-  WarmEntry* cur_tab = warm_tab[0];
-  WarmEntry* best_tab = warm_tab[1];
+  WarmEntry* cur_tab = ws.warm[0];
+  WarmEntry* best_tab = ws.warm[1];
   int best_link = -1;
   S best_lo = S(1);
   std::uint32_t best_lo_stamp = 0;  // stamp of the query that verified best_lo (0: none)
@@ -328,30 +329,42 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
 
 }  // namespace search_detail
 
-// The delta-search with the configured zone representation (Analytic is the default).
+// The delta-search with the configured zone representation (Analytic is the default). `ws` is
+// the caller's scratch state (search_workspace.hpp; on the target a static object), so the
+// search's own stack holds no per-shape table.
 template <class S, std::size_t N>
 DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                             const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
-                            const SearchConfig<S>& cfg) {
+                            const SearchConfig<S>& cfg, SearchWorkspace& ws) {
   switch (cfg.method) {
     case ZoneMethod::Analytic: {
       AnalyticZone<S> z;
       z.closed_form = cfg.narrow == NarrowPhase::ClosedForm;
-      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z, ws);
     }
     case ZoneMethod::Sampled: {
       SampledZone<S> z;
-      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z, ws);
     }
     case ZoneMethod::Exact: {
       ExactZone<S> z;
       z.closed_form = cfg.narrow == NarrowPhase::ClosedForm;
-      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z);
+      return search_detail::run_search(chain, q, qd_n, obstacles, cfg, z, ws);
     }
   }
   DeltaResult<S> r;
   r.status = Status::InvalidArgument;
   return r;
+}
+
+// Same, with the workspace on this call's stack (about 21 KiB): host tools and tests. Firmware
+// passes a statically allocated SearchWorkspace (overload above).
+template <class S, std::size_t N>
+DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                            const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
+                            const SearchConfig<S>& cfg) {
+  SearchWorkspace ws;
+  return delta_search(chain, q, qd_n, obstacles, cfg, ws);
 }
 
 // Same bisection with a caller-supplied predicate (see CustomZone): cfg.method is ignored.
@@ -363,7 +376,8 @@ DeltaResult<S> delta_search_with(const DhChain<S, N>& chain, const JointVector<S
   z.collider = &collider;
   SearchConfig<S> c = cfg;
   c.method = ZoneMethod::Analytic;
-  return search_detail::run_search(chain, q, qd_n, obstacles, c, z);
+  SearchWorkspace ws;  // the custom zone has no warm start: only the candidate list is used
+  return search_detail::run_search(chain, q, qd_n, obstacles, c, z, ws);
 }
 
 }  // namespace dz

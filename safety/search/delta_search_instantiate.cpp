@@ -20,6 +20,23 @@ template DeltaResult<double> delta_search<double, kMaxJoints>(
     const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
     const JointVector<double, kMaxJoints>&, const ObstacleSet<double>&, const SafetyParams<double>&,
     const SearchConfig<double>&);
+// With the caller's workspace (the target's entries: no per-shape table on the stack).
+template DeltaResult<float> delta_search<float, kMaxJoints>(
+    const DhChain<float, kMaxJoints>&, const JointVector<float, kMaxJoints>&,
+    const JointVector<float, kMaxJoints>&, const ObstacleSet<float>&, const SearchConfig<float>&,
+    SearchWorkspace&);
+template DeltaResult<double> delta_search<double, kMaxJoints>(
+    const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
+    const JointVector<double, kMaxJoints>&, const ObstacleSet<double>&,
+    const SearchConfig<double>&, SearchWorkspace&);
+template DeltaResult<float> delta_search<float, kMaxJoints>(
+    const DhChain<float, kMaxJoints>&, const JointVector<float, kMaxJoints>&,
+    const JointVector<float, kMaxJoints>&, const ObstacleSet<float>&, const SafetyParams<float>&,
+    const SearchConfig<float>&, SearchWorkspace&);
+template DeltaResult<double> delta_search<double, kMaxJoints>(
+    const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
+    const JointVector<double, kMaxJoints>&, const ObstacleSet<double>&, const SafetyParams<double>&,
+    const SearchConfig<double>&, SearchWorkspace&);
 template std::uint32_t bisection_steps<float>(float);
 template std::uint32_t bisection_steps<double>(double);
 }  // namespace dz

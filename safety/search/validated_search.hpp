@@ -17,17 +17,27 @@ inline bool is_product_params(const SafetyParams<S>& params) {
   return params.valid() && params.profile() == ParamsProfile::Strict;
 }
 
+// ws: the caller's scratch state (search_workspace.hpp), statically allocated on the target.
 template <class S, std::size_t N>
 DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                             const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
-                            const SafetyParams<S>& params, const SearchConfig<S>& cfg) {
+                            const SafetyParams<S>& params, const SearchConfig<S>& cfg,
+                            SearchWorkspace& ws) {
   if (!is_product_params(params)) {
     DeltaResult<S> r;  // InvalidArgument, delta 0
     return r;
   }
   SearchConfig<S> c = cfg;
   c.braking = params.braking();
-  return delta_search(chain, q, qd_n, obstacles, c);
+  return delta_search(chain, q, qd_n, obstacles, c, ws);
+}
+// Same, workspace on the stack (about 21 KiB): host tools and tests.
+template <class S, std::size_t N>
+DeltaResult<S> delta_search(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                            const JointVector<S, N>& qd_n, const ObstacleSet<S>& obstacles,
+                            const SafetyParams<S>& params, const SearchConfig<S>& cfg) {
+  SearchWorkspace ws;
+  return delta_search(chain, q, qd_n, obstacles, params, cfg, ws);
 }
 
 template <class S, std::size_t N>

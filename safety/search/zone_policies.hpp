@@ -29,7 +29,8 @@ namespace dz {
 // GJK warm start (gjk.hpp): per obstacle of one link, the last certifying axis, stored in float
 // (only a starting direction: its rounding cannot change any answer; zero = none, cold start),
 // its certified lower bound (rounded down to float) and the stamp of the query that produced it.
-// run_search keeps two tables of kMaxShapes entries (2 x 512 x 20 B = 20 KiB of stack).
+// run_search keeps two tables of kMaxShapes entries (2 x 512 x 20 B = 20 KiB) in the caller's
+// SearchWorkspace (search_workspace.hpp), not on its stack.
 using WarmAxis = Eigen::Matrix<float, 3, 1>;
 struct WarmEntry {
   WarmAxis axis{WarmAxis::Zero()};

@@ -1,5 +1,6 @@
 // delta-search (Algorithm 2, bounded bisection): behaviour of the analytic path and error handling.
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -459,3 +460,46 @@ TEST(DeltaSearch, CustomColliderRunsTheSameBisection) {
 }
 
 }  // namespace
+
+// The caller-owned workspace (search_workspace.hpp) carries no state between queries: a workspace
+// full of garbage, reused across scenes, scalars and methods, gives bit-identically the result of
+// a fresh one on the stack (delta, every per-link delta, separation, counters).
+template <class S>
+void expect_workspace_stateless(SearchWorkspace& ws, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto chain = comau<S>();
+  for (int trial = 0; trial < 30; ++trial) {
+    JV<S> q, qd;
+    q.setZero();
+    qd.setZero();
+    for (int j = 0; j < 6; ++j) {
+      q[j] = S(1.2 * u(rng));
+      qd[j] = S(0.8 * u(rng) * double(chain.qd_max[j]));
+    }
+    auto set = std::make_unique<ObstacleSet<S>>(gjk_touch_tolerance<S>());
+    for (int k = 0; k < 6; ++k)
+      ASSERT_EQ(set->add_sphere({S(0.9 * u(rng)), S(0.9 * u(rng)), S(0.7 + 0.6 * u(rng))},
+                                S(0.05 + 0.05 * (u(rng) + 1))),
+                Status::Ok);
+    const ZoneMethod m = trial % 3 == 0 ? ZoneMethod::Exact : ZoneMethod::Analytic;
+    SearchConfig<S> cfg = config<S>(m);
+    cfg.exact_per_link = trial % 2 == 0;
+    std::memset(static_cast<void*>(&ws), trial % 2 ? 0xA5 : 0xFF, sizeof ws);  // NaN axes, stamps
+    const auto a = delta_search(chain, q, qd, *set, cfg, ws);
+    const auto b = delta_search(chain, q, qd, *set, cfg);
+    ASSERT_EQ(a.status, Status::Ok);
+    EXPECT_EQ(a.delta, b.delta) << trial;
+    EXPECT_EQ(a.separation, b.separation) << trial;
+    EXPECT_EQ(a.support_calls, b.support_calls) << trial;
+    EXPECT_EQ(a.iterations, b.iterations) << trial;
+    EXPECT_EQ(a.limiting_obstacle, b.limiting_obstacle) << trial;
+    for (std::size_t i = 0; i < a.n_links; ++i) EXPECT_EQ(a.per_link_delta[i], b.per_link_delta[i]);
+  }
+}
+
+TEST(DeltaSearch, WorkspaceCarriesNoStateBetweenQueries) {
+  static SearchWorkspace ws;  // static storage, as on the target
+  std::mt19937 rng(77);
+  expect_workspace_stateless<double>(ws, rng);
+  expect_workspace_stateless<float>(ws, rng);
+}
