@@ -324,20 +324,21 @@ def run_bench(ctx, target, extra):
 
 
 DELTA_ROWS = [
-    ("Capsules_Analytic", "Analytic, own GJK (library default: warm start, separation_precision 5e-6 m)"),
-    ("Capsules_AnalyticCold", "same, `warm_start = false`, `separation_precision = 0`"),
+    ("Capsules_Analytic", "library default: Analytic, closed-form narrow phase, certified steps (separation_precision 5e-6 m)"),
+    ("Capsules_AnalyticGjk", "Analytic, own GJK narrow phase (warm start, certified steps)"),
+    ("Capsules_AnalyticGjkFloat", "same, float"),
+    ("Capsules_AnalyticCold", "own GJK, `warm_start = false`, `separation_precision = 0`"),
     ("Capsules_AnalyticNoSeparation", "default without the separation pass (`compute_separation = false`)"),
     ("Capsules_AnalyticShared", "Analytic, own GJK, `exact_per_link = false`"),
-    ("Capsules_AnalyticClosedForm", "Analytic, closed-form narrow phase (`NarrowPhase::ClosedForm`)"),
-    ("Capsules_AnalyticClosedFormShared", "closed form + `exact_per_link = false` (fast configuration)"),
+    ("Capsules_AnalyticClosedFormShared", "default + `exact_per_link = false` (fast configuration)"),
     ("Capsules_AnalyticClosedFormSharedFloat", "same, float"),
-    ("Capsules_AnalyticFloat", "Analytic, own GJK, float (default)"),
-    ("Capsules_AnalyticColdFloat", "Analytic, own GJK, float, cold"),
+    ("Capsules_AnalyticFloat", "library default, float"),
+    ("Capsules_AnalyticColdFloat", "own GJK, float, cold"),
     ("Capsules_Sampled", "Sampled hull 200, own GJK"),
     ("Capsules_Exact", "Exact (32 round-cone pieces), own GJK"),
     ("Capsules_SampledLibccd", "paper's pipeline: sampled hull 200 + libccd GJKIntersect, same bisection"),
     ("Triangles_Analytic", "360 triangles: Analytic, own GJK (default)"),
-    ("Triangles_AnalyticCold", "360 triangles: Analytic, own GJK, cold"),
+    ("Triangles_AnalyticCold", "360 triangles: own GJK, cold"),
     ("Triangles_AnalyticShared", "360 triangles: Analytic, own GJK, `exact_per_link = false`"),
     ("Triangles_Sampled", "360 triangles: Sampled hull 200, own GJK"),
     ("Triangles_SampledLibccd", "360 triangles: sampled hull 200 + libccd"),
@@ -366,6 +367,7 @@ def perf_delta(ctx):
                   "same run):", "",
                   "| figure | value |", "|---|---|",
                   f"| default: median / p99 | {r['analytic_median_us']:.1f} µs / {r['analytic_p99_us']:.0f} µs |",
+                  f"| own GJK narrow phase: median | {r['gjk_median_us']:.1f} µs ({r['ratio_gjk_over_analytic']:.2f}× the default) |",
                   f"| fast configuration: median / p99 | {r['fast_median_us']:.1f} µs / {r['fast_p99_us']:.0f} µs |",
                   f"| cold / default (speed-up of the warm start) | {r['ratio_cold_over_analytic']:.2f}× |",
                   f"| sampled / default | {r['ratio_sampled_over_analytic']:.2f}× |",
@@ -376,14 +378,67 @@ def perf_delta(ctx):
             lines.append(f"| fraction of queries that scale (0 < δ < 1) | {fs:.2f} |")
     if r:
         med, pipe = r["analytic_median_us"], r["ratio_libccd_over_analytic"]
-        lines += ["", f"Goals in this run (load average {load()}): default per-query median ≤ 20 µs: "
-                  f"{'met' if med <= 20 else 'NOT met'} ({med:.1f} µs; an absolute time, read it from a quiet run); "
-                  f"≥ 10× faster than the paper's pipeline: {'met' if pipe >= 10 else 'NOT met'} ({pipe:.1f}×)."]
+        lines += ["", f"Goals in this run (load average {load()}): default per-query median ≤ 10 µs: "
+                  f"{'met' if med <= 10 else 'NOT met'} ({med:.1f} µs; an absolute time, read it from a quiet run); "
+                  f"≥ 50× faster than the paper's pipeline: {'met' if pipe >= 50 else 'NOT met'} ({pipe:.1f}×)."]
     t = res.get("BM_Triangles_Ratio")
     if t:
-        lines += ["", f"With 360 triangles (`BM_Triangles_Ratio`): default median {t['analytic_median_us']:.0f} µs, "
+        lines += ["", f"With 360 triangles (`BM_Triangles_Ratio`): default median {t['analytic_median_us']:.0f} µs "
+                  f"(goal ≤ 50 µs: {'met' if t['analytic_median_us'] <= 50 else 'NOT met'}), "
                   f"cold / default {t['ratio_cold_over_analytic']:.2f}×, paper's pipeline / default "
                   f"{t['ratio_libccd_over_analytic']:.1f}×."]
+    return lines
+
+
+INSTR_ROWS = [  # (bench_delta_count arguments, label)
+    (["default"], "library default (Analytic, closed-form narrow phase, certified steps, warm start)"),
+    (["default", "capsules", "float"], "same, float"),
+    (["gjk"], "Analytic, own GJK narrow phase (`NarrowPhase::Gjk`, certified steps, warm start)"),
+    (["gjk", "capsules", "float"], "same, float"),
+    (["cold"], "own GJK, `warm_start = false`, `separation_precision = 0`"),
+    (["nosep"], "default without the separation pass"),
+    (["fast"], "default + `exact_per_link = false` (fast configuration)"),
+    (["exact"], "Exact (32 round-cone pieces)"),
+    (["sampled"], "Sampled hull 200, own GJK"),
+    (["libccd"], "paper's pipeline: sampled hull 200 + libccd GJKIntersect, same bisection"),
+    (["default", "triangles"], "360 triangles: library default (GJK for triangles)"),
+]
+
+
+def perf_instructions(ctx):
+    """Instructions per delta (callgrind, deterministic) of bench_delta_count's configurations."""
+    exe = ctx.bin("bench_delta_count")
+    if not shutil.which("valgrind"):
+        raise SystemExit("regen-docs: perf-instructions needs valgrind")
+    rows, base = [], None
+    for args, label in INSTR_ROWS:
+        out = os.path.join(ctx.tmp, "cg." + "_".join(args))
+        p = subprocess.run(["valgrind", "--tool=callgrind", "--collect-atstart=no",
+                            "--callgrind-out-file=" + out, exe, *args],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+        if p.returncode != 0:
+            raise SystemExit(f"regen-docs: bench_delta_count {' '.join(args)} failed: {p.stderr[-2000:]}")
+        ir = int(re.search(r"Collected : (\d+)", p.stderr).group(1))
+        f = dict(zip(p.stdout.split()[0::2], p.stdout.split()[1::2]))
+        per = ir / float(f["queries"])
+        if args == ["default"]:
+            base = per
+        rows.append((label, per, float(f["support_calls"]), float(f["iterations"]),
+                     float(f["certified_steps"]), f["delta_sum"]))
+    lines = [stamp("toolchain/regen-docs.sh perf-instructions") + " It runs, per row, `valgrind "
+             "--tool=callgrind --collect-atstart=no build/host-release/tests/bench/bench_delta_count "
+             "CONFIG [capsules|triangles] [float]` (Release): collection is on for the 256 queries only "
+             "(fixture set-up excluded), so the count is the same on a loaded and an idle machine.", "",
+             "| configuration (15 capsules unless named) | x86-64 instructions / δ | ratio to the default | "
+             "support calls / δ | bisection steps / δ | of these certified | Σδ over the 256 states |",
+             "|---|---|---|---|---|---|---|"]
+    for label, per, calls, it, cert, dsum in rows:
+        lines.append(f"| {label} | {per / 1e3:,.1f} k | {per / base:.2f} | {calls:,.0f} | {it:.1f} | {cert:.1f} | {dsum} |")
+    pipe = next(r[1] for r in rows if r[0].startswith("paper's pipeline"))
+    tri = next(r[1] for r in rows if r[0].startswith("360 triangles"))
+    lines += ["", f"Goals (instructions, this run): default ≤ 60 k per δ: {'met' if base <= 60e3 else 'NOT met'} "
+              f"({base / 1e3:.1f} k); paper's pipeline / default = {pipe / base:.1f}× in instructions "
+              f"(360 triangles: {tri / 1e3:.0f} k per δ)."]
     return lines
 
 
@@ -511,6 +566,7 @@ BLOCKS = {
     "target-sizes": ("docs/target-build.md", target_sizes, True),
     "perf-gjk": ("docs/performance.md", perf_gjk, True),
     "perf-delta": ("docs/performance.md", perf_delta, True),
+    "perf-instructions": ("docs/performance.md", perf_instructions, True),
 }
 
 

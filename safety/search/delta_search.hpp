@@ -5,6 +5,8 @@
 // Returns delta_min: the largest delta VERIFIED collision-free (never Algorithm 2's delta_c, which
 // may collide); delta = 0 (stop) needs no verification. Per link i: delta_i, delta = min_i delta_i.
 // Any invalid input -> status != Ok and delta = 0. WCET bound: max_support_calls(), docs/wcet.md.
+// Certified steps (Analytic, SearchConfig::certified_steps): midpoints whose answer per-pair
+// conservative-advancement bounds already prove skip the narrow phase; same grid, same bound.
 // Input domain (docs/safety-domain.md, capacities.hpp): obstacles (ObstacleSet, with its sticky
 // status), q within the chain's limits and |qd_n| <= qd_max (check_joint_limits), frame origins
 // and speeds (wire_in_domain), T_b, T_r, adaptive T_b(1) <= kMaxBrakingTime, clearance <=
@@ -25,7 +27,9 @@ namespace dz {
 
 enum class ZoneMethod : std::uint8_t { Analytic, Sampled, Exact };
 // Narrow phase of the round-cone methods (Analytic, Exact) against points/spheres/capsules:
-// Gjk (own GJK, default) or ClosedForm (swept_distance.hpp, exact O(1)); other shapes use GJK.
+// ClosedForm (swept_distance.hpp, exact O(1), default since issue 12: same deltas as GJK on the
+// benchmark at a sixth of the support work, and its overlap depth feeds the certified steps) or
+// Gjk (own GJK, with warm start); triangles and polytopes always use GJK.
 enum class NarrowPhase : std::uint8_t { Gjk, ClosedForm };
 
 template <class S>
@@ -37,14 +41,19 @@ struct SearchConfig {
   // true: every per_link_delta is its own bisection result. false: link i starts its search at
   // the current min (fewer GJK calls; per_link_delta[i] is then a verified lower bound >= delta).
   bool exact_per_link{true};
-  NarrowPhase narrow{NarrowPhase::Gjk};
-  // GJK warm start (Analytic): each (link, obstacle) query starts from the axis that certified
+  NarrowPhase narrow{NarrowPhase::ClosedForm};
+  // GJK warm start (Analytic, GJK pairs): each (link, obstacle) query starts from the axis that certified
   // the previous one (gjk.hpp). Same guarantees, NOT always the same delta: in double it matched
   // the cold start on every measured scene; in float a near-contact query inside GJK's liveness
   // band may certify on one start only, and delta then differs by a few bisection cells (10 of
   // 400 scenes, <= 4 cells; WarmStart.* in tests/search/test_review_regressions.cpp). Each delta
   // is verified collision-free either way.
   bool warm_start{true};
+  // Certified steps (Analytic): a bisection midpoint whose answer per-pair certificates already
+  // prove (conservative advancement in the zone scale, PairBounds below) needs no narrow phase.
+  // Same bisection grid, same bound on the steps (docs/wcet.md); false = plain bisection (the
+  // reference of tests/search/test_certified_steps.cpp).
+  bool certified_steps{true};
   // DeltaResult::separation is a certified lower bound of the true distance within
   // separation_precision + 1e-7 (double; float 1e-5) relative of it. Metres, in [0, 1];
   // 0 = GJK's own precision (T/2 absolute).
@@ -60,6 +69,7 @@ struct DeltaResult {
   int limiting_link{-1};       // link with the smallest delta_i (< 1), -1 if delta = 1
   int limiting_obstacle{-1};   // its obstacle's input index, -1 if none
   std::uint32_t iterations{0};     // bisection steps, all links
+  std::uint32_t certified_steps{0};  // of these, decided by certificates alone (no narrow phase)
   std::uint32_t support_calls{0};  // GJK support calls (deterministic work counter)
   S separation{0};  // certified lower bound of the min distance zones(delta) <-> inflated
                     // obstacles (within cfg.separation_precision), 0 when touching/unknown
@@ -111,6 +121,111 @@ bool zone_collides(const Zone& zone, const ObstacleSet<S>& set, const std::uint1
     if (zone.collides(set, j, calls)) {
       hit = int(j);
       return true;
+    }
+  }
+  hit = -1;
+  return false;
+}
+
+// Certified steps (conservative advancement in the zone scale k; Mirtich 1996, Zhang, Kim and
+// Manocha's C2A): the zone at k' is within G |k' - k| of the zone at k (G = Zone::growth, e.g.
+// round_cone_growth), so a pair certified free at k with distance lower bound d is free for every
+// k' < k + (d - s) / G, and a pair whose balls overlap by p at k collides for k' >= k - (p - s)/G
+// (s: the rounding slack of both computed zones). Bounds are stored in float, rounded outwards.
+// Float rounded below (above) x: one step of at least an ulp when the conversion went the wrong
+// way (|f| * 2^-22 is 2 to 4 ulps of a normal float; near zero, and for NaN/Inf, nextafter).
+template <class S>
+inline float round_down_to_float(S x) {
+  float f = static_cast<float>(x);
+  if (!(static_cast<S>(f) > x)) return f;
+  const float a = std::fabs(f);
+  if (a >= std::numeric_limits<float>::min() && a <= std::numeric_limits<float>::max())
+    return f - a * 0x1p-22f;
+  return std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+template <class S>
+inline float round_up_to_float(S x) {
+  float f = static_cast<float>(x);
+  if (!(static_cast<S>(f) < x)) return f;
+  const float a = std::fabs(f);
+  if (a >= std::numeric_limits<float>::min() && a <= std::numeric_limits<float>::max())
+    return f + a * 0x1p-22f;
+  return std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+template <class S>
+struct PairBounds {
+  FreeBound* free;  // pair j free for k < free[j].kfree (-1: no certificate)
+  float* kcoll;     // pair j collides for k >= kcoll[j] (+inf: no certificate)
+  S growth;         // G of the link (> 0 for a moving link; 0: the zone does not grow)
+  S slack;          // rounding slack of the zones of this link (at its largest scale)
+};
+template <class S>
+inline void certify_free(PairBounds<S>& pb, std::size_t j, S k, S lb) {
+  const S m = lb - pb.slack;
+  if (!(m > S(0))) return;
+  const S kf = pb.growth > S(0) ? k + m / pb.growth : std::numeric_limits<S>::infinity();
+  const float f = round_down_to_float(kf);
+  if (f > pb.free[j].kfree) {  // NaN never stored
+    pb.free[j].kfree = f;
+    pb.free[j].kcert = round_up_to_float(k);
+  }
+}
+// Lower bound of the distance of pair j at scale k from its free bound (0 if none): the bound
+// of certify_free, G (kfree - max(k, kcert)), rounded down.
+template <class S>
+inline S certified_distance(const FreeBound& f, S growth, S k) {
+  const S from = std::fmax(k, S(f.kcert));
+  const S d = growth * (S(f.kfree) - from) * (S(1) - S(64) * eps<S>());
+  return d > S(0) && is_finite(d) ? d : S(0);
+}
+template <class S>
+inline void certify_collision(PairBounds<S>& pb, std::size_t j, S k, S depth) {
+  const S m = depth - pb.slack;
+  const S kc = (m > S(0) && pb.growth > S(0)) ? k - m / pb.growth : k;
+  const float f = round_up_to_float(kc);
+  if (f < pb.kcoll[j]) pb.kcoll[j] = f;
+}
+
+// zone_collides with the certified bounds: a pair proven free (or colliding) at k needs no test;
+// a tested pair leaves its certificate. Same answer as zone_collides up to the certificates
+// (which are proofs on the inflated obstacles); `narrow` counts the narrow-phase queries made.
+// Candidates proven free above k_keep (the scale of the bracket's colliding end: every later
+// test of this link is below it) leave the active list cand[0, n_cand) for good; they stay in
+// the array behind it (swap-remove), so cand[0, n_cand0) still holds every candidate.
+template <class S, class Zone>
+bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::uint16_t* cand,
+                             std::size_t& n_cand, int& hit, std::uint32_t& calls, S k, S k_keep,
+                             PairBounds<S>& pb, std::uint32_t& narrow) {
+  auto pair_collides = [&](std::size_t j) {
+    if (S(pb.kcoll[j]) <= k) return true;  // proven colliding (nested zones)
+    if (k < S(pb.free[j].kfree)) return false;  // proven free
+    const S m = zone.broad_margin(set.shape(j).bound);
+    if (m > S(0)) {  // the broad test proves it free, with margin m
+      certify_free(pb, j, k, m);
+      return false;
+    }
+    ++narrow;
+    PairCertificate<S> c;
+    const bool h = zone.collides(set, j, calls, c);
+    if (h)
+      certify_collision(pb, j, k, c.depth);
+    else
+      certify_free(pb, j, k, c.lb);
+    return h;
+  };
+  if (hit >= 0 && pair_collides(std::size_t(hit))) return true;
+  for (std::size_t c = 0; c < n_cand;) {  // bound: kMaxShapes (each pass removes or advances)
+    const std::size_t j = cand[c];
+    if (int(j) != hit && pair_collides(j)) {
+      hit = int(j);
+      return true;
+    }
+    if (S(pb.free[j].kfree) > k_keep) {  // free for every later test of this link
+      cand[c] = cand[n_cand - 1];
+      cand[n_cand - 1] = static_cast<std::uint16_t>(j);
+      --n_cand;
+    } else {
+      ++c;
     }
   }
   hit = -1;
@@ -190,6 +305,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
 
   S beta[N + 1];
   int hit_of[N + 1];
+  S link_lb[N + 1];  // certified lower bound of link i's distance at scales <= its result (or 0)
   S current_min = S(1);
   std::uint16_t* const cand = ws.cand;
   std::uint32_t calls = 0;
@@ -201,6 +317,13 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   WarmEntry* best_tab = ws.warm[1];
   int best_link = -1;
   S best_lo = S(1);
+  // Certified bounds (Zone::kCertified): `cur` for the link being searched, `best` of the link
+  // with the smallest result so far, with its growth G.
+  FreeBound* cur_kfree = ws.free[0];
+  FreeBound* best_kfree = ws.free[1];
+  int best_cert_link = -1;
+  S best_cert_lo = S(1);
+  S best_cert_growth = S(0);
   std::uint32_t best_lo_stamp = 0;  // stamp of the query that verified best_lo (0: none)
   zone.set_stop_gap(cfg.separation_precision);
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1 <= kMaxLinks
@@ -208,6 +331,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     zone.set_warm(nullptr);
     beta[i] = S(1);
     hit_of[i] = -1;
+    link_lb[i] = S(0);
     res.per_link_delta[i] = S(1);
     // A link at rest cannot violate eq. (1); a thick link spinning about its segment moves.
     if (!link_moves(l, chain.clearance[i]) || set.empty()) continue;
@@ -229,21 +353,69 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       continue;
     }
     if (warm) {
-      for (std::size_t j = 0; j < set.size(); ++j) cur_tab[j] = WarmEntry{};  // bound: kMaxShapes
+      for (std::size_t j = 0; j < set.size(); ++j) cur_tab[j] = WarmEntry::none();  // bound: kMaxShapes
       zone.set_warm(cur_tab);
     }
     // Candidates: obstacles that may touch the largest zone searched (nested methods only).
     std::size_t n_cand = 0;
-    const bool ok_hi = zone.prepare(l, law.zone_scale(hi0) / beta[i]) == Status::Ok;
-    for (std::size_t j = 0; j < set.size(); ++j)  // bound: kMaxShapes
-      if (!Zone::kNested || !ok_hi || zone.may_touch(set.shape(j).bound))
-        cand[n_cand++] = static_cast<std::uint16_t>(j);
+    const S k_hi0 = law.zone_scale(hi0) / beta[i];
+    const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
+    S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
+    for (std::size_t j = 0; j < set.size(); ++j) {  // bound: kMaxShapes
+      if constexpr (Zone::kCertified) {
+        const S m = ok_hi ? zone.broad_margin(set.shape(j).bound) : S(0);
+        if (m > S(0)) {  // same test as may_touch
+          noncand_lb = std::fmin(noncand_lb, m);
+          continue;
+        }
+      } else {
+        if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) continue;
+      }
+      cand[n_cand++] = static_cast<std::uint16_t>(j);
+    }
+    const std::size_t n_cand0 = n_cand;
+    // Certified steps (Zone::kCertified): per-pair bounds in k, reset for this link.
+    PairBounds<S> pb{cur_kfree, ws.kcoll, S(0), S(0)};
+    std::uint32_t narrow = 0;
+    if constexpr (Zone::kCertified) {
+      pb.growth = Zone::growth(l);
+      pb.slack = S(2) * zone.rounding_slack();  // zone at hi0: the largest of this link
+      for (std::size_t j = 0; j < set.size(); ++j) {  // bound: kMaxShapes
+        cur_kfree[j] = FreeBound{-1.0f, 0.0f};
+        ws.kcoll[j] = std::numeric_limits<float>::infinity();
+      }
+    }
+    // One zone test at scale k; every status but Ok is a collision (fail safe).
+    const bool certified =  // NaN slack: plain tests
+        Zone::kCertified && cfg.certified_steps && pb.slack == pb.slack;
+    auto zone_test = [&](bool ok, S k, S k_keep, int& h) {
+      if (!ok) return true;
+      if constexpr (Zone::kCertified) {
+        if (certified)
+          return zone_collides_certified(zone, set, cand, n_cand, h, calls, k, k_keep, pb, narrow);
+      }
+      (void)k;
+      (void)k_keep;
+      return zone_collides(zone, set, cand, n_cand, h, calls);
+    };
+    // Certified lower bound of this link's distance to every obstacle at any scale <= k (the
+    // separation pass skips the link when it cannot lower the separation): candidates by their
+    // free bounds, the others by their broad margin at k_hi0 (nested zones), 0 if unknown.
+    auto link_bound = [&](S k) {
+      if (!certified) return S(0);
+      S b = noncand_lb - pb.slack;
+      for (std::size_t c = 0; c < n_cand0 && b > S(0); ++c)  // bound: kMaxShapes
+        b = std::fmin(b, certified_distance(cur_kfree[cand[c]], pb.growth, k));
+      return b > S(0) ? b : S(0);
+    };
     int hit = -1;
     zone.set_stamp(1);  // stamps: 1 = the query at hi0, b + 2 = bisection step b
-    if (ok_hi && !zone_collides(zone, set, cand, n_cand, hit, calls)) {
+    if (ok_hi && !zone_test(ok_hi, k_hi0, k_hi0, hit)) {
       res.per_link_delta[i] = hi0;
+      link_lb[i] = link_bound(k_hi0);
       continue;
     }
+    S k_hi = k_hi0;
     int hit_hi = hit;
     S lo = S(0), hi = hi0;
     std::uint32_t lo_stamp = 0;
@@ -253,9 +425,14 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       if (!(mid > lo && mid < hi)) break;  // scalar resolution reached
       ++res.iterations;
       zone.set_stamp(b + 2);
-      const bool ok = zone.prepare(l, law.zone_scale(mid) / beta[i]) == Status::Ok;
-      if (!ok || zone_collides(zone, set, cand, n_cand, hit, calls)) {  // fail safe
+      const S k_mid = law.zone_scale(mid) / beta[i];
+      const bool ok = zone.prepare(l, k_mid) == Status::Ok;
+      const std::uint32_t narrow_before = narrow;
+      const bool collides = zone_test(ok, k_mid, k_hi, hit);
+      if (ok && narrow == narrow_before && certified) ++res.certified_steps;
+      if (collides) {  // fail safe
         hi = mid;
+        k_hi = k_mid;
         hit_hi = hit;
       } else {
         lo = mid;
@@ -264,8 +441,17 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       }
     }
     res.per_link_delta[i] = lo;
+    link_lb[i] = lo > S(0) ? link_bound(law.zone_scale(lo) / beta[i]) : S(0);
     hit_of[i] = hit_hi;
     if (lo < current_min) current_min = lo;
+    if (certified && lo < best_cert_lo) {  // keep this link's bounds (separation pass)
+      best_cert_lo = lo;
+      best_cert_link = int(i);
+      best_cert_growth = pb.growth;
+      FreeBound* t = best_kfree;
+      best_kfree = cur_kfree;
+      cur_kfree = t;
+    }
     if (warm && lo < best_lo) {  // keep this link's axes for the separation pass
       best_lo = lo;
       best_link = int(i);
@@ -295,10 +481,12 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     for (std::size_t n = 0; n < nl && sep > S(0); ++n) {  // bound: N + 1
       const std::size_t i = (first + n) % nl;
       const S k = beta[i] > S(0) ? law.zone_scale(delta) / beta[i] : S(0);
+      if (link_lb[i] >= sep) continue;  // certified: this link cannot lower sep (k <= its own)
       const bool own = warm && int(i) == best_link;
       zone.set_warm(own ? best_tab : nullptr);  // axes at its own lo
       // Zone at delta == the zone verified at stamp best_lo_stamp: its certified lower bounds hold.
       const bool reuse = own && best_lo_stamp > 0 && delta == best_lo;
+      const bool cert_own = Zone::kCertified && int(i) == best_cert_link;
       if (zone.prepare(links[i], k) != Status::Ok) {
         sep = S(0);
         break;
@@ -310,6 +498,8 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         const std::size_t j = (j0 + m) % set.size();
         if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
         if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
+        // The link's certified free bounds (certified_distance) prune as well.
+        if (cert_own && certified_distance(best_kfree[j], best_cert_growth, k) >= sep) continue;
         sep = std::fmin(sep, zone.distance(set, j, calls));
       }
     }

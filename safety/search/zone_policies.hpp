@@ -32,10 +32,19 @@ namespace dz {
 // run_search keeps two tables of kMaxShapes entries (2 x 512 x 20 B = 20 KiB) in the caller's
 // SearchWorkspace (search_workspace.hpp), not on its stack.
 using WarmAxis = Eigen::Matrix<float, 3, 1>;
+// Default construction leaves the entry uninitialised (a workspace on the stack costs no
+// initialisation); the search resets every entry to none() before it reads it.
 struct WarmEntry {
-  WarmAxis axis{WarmAxis::Zero()};
-  float lb{0.0f};            // certified lower bound of the distance at query `stamp`
-  std::uint32_t stamp{0};    // 0 = none
+  WarmAxis axis;             // zero = none (cold start)
+  float lb;                  // certified lower bound of the distance at query `stamp`
+  std::uint32_t stamp;       // 0 = none
+  static WarmEntry none() {
+    WarmEntry e;
+    e.axis.setZero();
+    e.lb = 0.0f;
+    e.stamp = 0;
+    return e;
+  }
 };
 // Round a non-negative lower bound down to float (stays a lower bound).
 template <class S>
@@ -60,15 +69,34 @@ inline S point_segment_distance(const Vec3<S>& p, const Vec3<S>& a, const Vec3<S
 
 // Conservative "capsule [a,b] of radius rho may touch sphere (c, r)": rejects only when the
 // distance exceeds the radii by a rounding slack (rounding can never hide a contact).
+// broad_margin: the gap beyond the rounding slack, d - (rho + r + 64 eps scale); > 0 proves
+// "no contact" (capsule_may_touch_sphere is !(margin > 0)); NaN/overflow -> -inf.
 template <class S>
-inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
-                                     const BoundingSphere<S>& s) {
+inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
+                               const BoundingSphere<S>& s) {
   const S d = point_segment_distance(s.c, a, b);
   const S scale = S(1) + a.template lpNorm<Eigen::Infinity>() +
                   b.template lpNorm<Eigen::Infinity>() + s.c.template lpNorm<Eigen::Infinity>() +
                   rho + s.r;
-  if (!is_finite(d) || !is_finite(scale)) return true;  // overflow never means "no candidate"
-  return !(d > rho + s.r + S(64) * eps<S>() * scale);  // NaN -> may touch
+  const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
+  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
+  return m;
+}
+// Same margin with the zone's part of the rounding scale precomputed:
+// zone_scale = 1 + |a|_inf + |b|_inf + rho (the slack is then rounded differently, still 64 eps).
+template <class S>
+inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone_scale,
+                               const BoundingSphere<S>& s) {
+  const S d = point_segment_distance(s.c, a, b);
+  const S scale = zone_scale + s.c.template lpNorm<Eigen::Infinity>() + s.r;
+  const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
+  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
+  return m;
+}
+template <class S>
+inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
+                                     const BoundingSphere<S>& s) {
+  return !(capsule_sphere_margin(a, b, rho, s) > S(0));  // overflow / NaN -> may touch
 }
 
 // Lower bound of the distance between capsule [a,b] radius rho and sphere (c, r) (>= 0).
@@ -96,27 +124,48 @@ inline bool is_swept(const ObstacleShape<S>& s) {
          s.kind == ObstacleKind::Capsule;
 }
 // warm (optional, in/out): GJK starting direction; replaced by the certifying axis when Separated.
+// cert (optional, out): when free, cert->lb = a certified lower bound of the distance (>= 0);
+// when colliding, cert->depth = a lower bound of the overlap of the balls (closed form only, else
+// 0). Both refer to the zone and obstacle as computed (the caller adds its rounding slack).
+template <class S>
+struct PairCertificate {
+  S lb{0};
+  S depth{0};
+};
 template <class S>
 inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
                           bool closed_form, std::uint32_t& calls, WarmEntry* warm = nullptr,
-                          std::uint32_t stamp = 0) {
+                          std::uint32_t stamp = 0, PairCertificate<S>* cert = nullptr) {
   const ObstacleShape<S>& s = set.shape(j);
   if (closed_form && is_swept(s)) {
     calls += 2;
-    return !(round_cone_capsule_gap(z, s.a, s.b, s.radius) > round_cone_capsule_slack(z, s.a, s.b, s.radius));
+    const S gap = round_cone_capsule_gap(z, s.a, s.b, s.radius);
+    const S slack = round_cone_capsule_slack(z, s.a, s.b, s.radius);
+    const bool hit = !(gap > slack);  // NaN -> collision
+    if (cert != nullptr) {
+      // Every candidate of the closed form is the value at a feasible point: the true gap is at
+      // most gap + slack, so gap + slack < 0 proves an overlap of -(gap + slack).
+      cert->lb = hit ? S(0) : gap - slack;
+      cert->depth = (hit && gap + slack < S(0)) ? -(gap + slack) : S(0);
+    }
+    return hit;
   }
+  GjkResult<S> g;
   if (warm == nullptr) {
-    const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
-    calls += g.support_calls;
-    return gjk_collides(g);
+    g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
+  } else {
+    const Vec3<S> guess = warm->axis.template cast<S>();
+    g = gjk_intersect<S>(z, ObstacleView<S>{&set, j}, guess);
   }
-  const Vec3<S> guess = warm->axis.template cast<S>();
-  const GjkResult<S> g = gjk_intersect<S>(z, ObstacleView<S>{&set, j}, guess);
   calls += g.support_calls;
-  if (!gjk_collides(g)) {
+  if (warm != nullptr && !gjk_collides(g)) {
     warm->axis = g.axis.template cast<float>();
     warm->lb = lower_bound_to_float(gjk_separation(g));
     warm->stamp = stamp;
+  }
+  if (cert != nullptr) {
+    cert->lb = gjk_separation(g);
+    cert->depth = S(0);
   }
   return gjk_collides(g);
 }
@@ -149,15 +198,31 @@ inline bool zone_in_domain(const DangerZone<S>& z) {
 
 // Zone of one (sub-)link at scale k; NonFinite if it overflows, OutOfRange if k < 0 or it leaves
 // the zone domain (callers treat every status but Ok as collision).
+// Same with |v_a|, |v_b| given (the caller's cached norms: bit-identical zone).
 template <class S>
-inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
+inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, DangerZone<S>& z) {
   z.o_a = l.r_a + k * l.v_a;
   z.o_b = l.r_b + k * l.v_b;
-  z.R_a = k * l.v_a.norm();
-  z.R_b = k * l.v_b.norm();
+  z.R_a = k * va_norm;
+  z.R_b = k * vb_norm;
   const Status st = z.validate();
   if (st != Status::Ok) return st;
   return (k >= S(0) && zone_in_domain(z)) ? Status::Ok : Status::OutOfRange;
+}
+template <class S>
+inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
+  return scaled_zone(l, k, l.v_a.norm(), l.v_b.norm(), z);
+}
+
+// Growth of the round cone per unit zone scale k (conservative advancement, Mirtich 1996): the
+// cone is U_t B(c(t), rr(t)) with c(t) = (1-t) o_a + t o_b, rr(t) = (1-t) R_a + t R_b, and
+// d/dk c(t) = (1-t) v_a + t v_b, d/dk rr(t) = (1-t)|v_a| + t|v_b|, so every ball moves and grows
+// by at most 2 max(|v_a|, |v_b|) per unit k: zone(k') is within 2 max|v| |k' - k| of zone(k)
+// (Hausdorff), and the distance to any obstacle changes at most that fast. Rounded up.
+template <class S>
+inline S round_cone_growth(const LinkState<S>& l) {
+  const S g = S(2) * std::fmax(l.v_a.norm(), l.v_b.norm());
+  return g * (S(1) + S(16) * eps<S>());
 }
 
 }  // namespace search_detail
@@ -177,14 +242,26 @@ struct AnalyticZone {
   void set_stamp(std::uint32_t s) { stamp = s; }
   void set_stop_gap(S g) { stop_gap = g; }
 
+  S broad_scale{1};  // 1 + |o_a|_inf + |o_b|_inf + rho (rounding scale of the broad test)
+  // |v_a|, |v_b| of the last prepared link (the search prepares one link many times).
+  const LinkState<S>* norms_of{nullptr};
+  Vec3<S> v_ab_cached[2]{Vec3<S>::Zero(), Vec3<S>::Zero()};
+  S v_norm[2]{S(0), S(0)};
   Status prepare(const LinkState<S>& l, S k) {
-    const Status st = search_detail::scaled_zone(l, k, z);
+    if (norms_of != &l || !(v_ab_cached[0] == l.v_a) || !(v_ab_cached[1] == l.v_b)) {
+      norms_of = &l;
+      v_ab_cached[0] = l.v_a;
+      v_ab_cached[1] = l.v_b;
+      v_norm[0] = l.v_a.norm();
+      v_norm[1] = l.v_b.norm();
+    }
+    const Status st = search_detail::scaled_zone(l, k, v_norm[0], v_norm[1], z);
     rho = std::fmax(z.R_a, z.R_b);
+    broad_scale = S(1) + z.o_a.template lpNorm<Eigen::Infinity>() +
+                  z.o_b.template lpNorm<Eigen::Infinity>() + rho;
     return st;
   }
-  bool may_touch(const BoundingSphere<S>& b) const {
-    return search_detail::capsule_may_touch_sphere(z.o_a, z.o_b, rho, b);
-  }
+  bool may_touch(const BoundingSphere<S>& b) const { return !(broad_margin(b) > S(0)); }
   S gap_lower_bound(const BoundingSphere<S>& b) const {
     return search_detail::capsule_sphere_gap(z.o_a, z.o_b, rho, b);
   }
@@ -192,6 +269,22 @@ struct AnalyticZone {
     return search_detail::cone_collides(z, set, j, closed_form, calls,
                                         warm != nullptr ? warm + j : nullptr, stamp);
   }
+  // Certified steps (delta_search.hpp, pair_bounds.hpp): the zone at k' contains no point
+  // farther than growth(l) (k' - k) from the zone at k (and vice versa for k' < k).
+  static constexpr bool kCertified = true;
+  static S growth(const LinkState<S>& l) { return search_detail::round_cone_growth(l); }
+  // Broad test with its certified margin (> 0: no contact, the distance exceeds it).
+  S broad_margin(const BoundingSphere<S>& b) const {
+    return search_detail::capsule_sphere_margin(z.o_a, z.o_b, rho, broad_scale, b);
+  }
+  bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls,
+                search_detail::PairCertificate<S>& cert) const {
+    return search_detail::cone_collides(z, set, j, closed_form, calls,
+                                        warm != nullptr ? warm + j : nullptr, stamp, &cert);
+  }
+  // Rounding of the computed zone (and of a later one at another scale): the certified margins
+  // are reduced by this before they are extrapolated in k.
+  S rounding_slack() const { return S(64) * eps<S>() * (broad_scale + z.R_a + z.R_b); }
   S distance(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
     return search_detail::cone_distance(z, set, j, closed_form, calls,
                                         warm != nullptr ? warm + j : nullptr, stop_gap);
@@ -211,6 +304,7 @@ struct SampledZone {
   S rho{0};
   S stop_gap{0};
   static constexpr bool kWarm = false;
+  static constexpr bool kCertified = false;  // no certified steps (plain bisection)
   void set_warm(WarmEntry*) {}
   void set_stamp(std::uint32_t) {}
   void set_stop_gap(S g) { stop_gap = g; }
@@ -259,6 +353,7 @@ struct ExactZone {
   bool closed_form{false};
   S stop_gap{0};
   static constexpr bool kWarm = false;
+  static constexpr bool kCertified = false;  // no certified steps (plain bisection)
   void set_warm(WarmEntry*) {}
   void set_stamp(std::uint32_t) {}
   void set_stop_gap(S g) { stop_gap = g; }
@@ -324,6 +419,7 @@ struct CustomZone {
   Collider* collider{nullptr};
   AnalyticZone<S> analytic{};
   static constexpr bool kWarm = false;
+  static constexpr bool kCertified = false;  // no certified steps (plain bisection)
   void set_warm(WarmEntry*) {}
   void set_stamp(std::uint32_t) {}
   void set_stop_gap(S g) { analytic.set_stop_gap(g); }

@@ -231,6 +231,7 @@ TEST(GjkWarmStart, DeltaSearchSameDeltaAndSeparationWithinPrecision) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<D> u(-1, 1);
   dz::SearchConfig<D> warm;
+  warm.narrow = dz::NarrowPhase::Gjk;  // the GJK narrow phase (the default is the closed form)
   warm.braking.mode = dz::BrakingPolicy<D>::Constant;
   warm.braking.Tb = 0.2823;
   dz::SearchConfig<D> cold = warm;

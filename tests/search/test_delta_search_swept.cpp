@@ -120,6 +120,7 @@ TEST(SweptDistance, DeltaSearchClosedFormMatchesGjkAndIsVerified) {
     for (ZoneMethod m : {ZoneMethod::Analytic, ZoneMethod::Exact}) {
       auto cg = config<D>(m);
       if (trial % 2) cg = adaptive_config<D>(chain), cg.method = m;
+      cg.narrow = NarrowPhase::Gjk;  // the GJK side (the library default is the closed form)
       auto cc = cg;
       cc.narrow = NarrowPhase::ClosedForm;
       const auto rg = delta_search(chain, q, qd, *set, cg);
