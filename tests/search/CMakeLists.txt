@@ -19,4 +19,4 @@ dz_add_test(test_delta_search_swept test_delta_search_swept.cpp)
 dz_add_test(test_domain_limits test_domain_limits.cpp)
 dz_add_test(test_closed_form_domain test_closed_form_domain.cpp)
 dz_add_test(test_review_regressions test_review_regressions.cpp)
-dz_add_test(test_certified_steps test_certified_steps.cpp LABELS property TIMEOUT 120)  # 5 s Release (user)
+dz_add_test(test_certified_steps test_certified_steps.cpp LABELS property TIMEOUT 300)  # 5 s Release (user), ASan not measured
