@@ -1,7 +1,9 @@
 # Cross toolchain for the TARGET: the Cortex-M7 safety co-processor (single + double precision
-# FPU, FPv5-D16, hard-float ABI, Thumb-2). Bare metal (newlib), so nothing is linked here:
-# only the certified core, the static library dz_safety, is built (top-level option
-# DZ_TARGET_ONLY=ON; see toolchain/target-check.sh and docs/target-build.md).
+# FPU, FPv5-D16, hard-float ABI, Thumb-2), or with DZ_TARGET_CPU=cortex-m4f a Cortex-M4F
+# (FPv4-SP-D16: single precision only, the float-only proof). Bare metal (newlib-nano): the
+# certified core dz_safety plus, through hal/target/, the board support of the QEMU mps2-an500
+# images (start-up, linker script hal/target/mps2_an500.ld; top-level option DZ_TARGET_ONLY=ON;
+# see toolchain/target-check.sh, docs/target-build.md).
 # Debian packages: gcc-arm-none-eabi, libstdc++-arm-none-eabi-newlib.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
@@ -15,12 +17,24 @@ set(CMAKE_RANLIB arm-none-eabi-ranlib CACHE FILEPATH "Ranlib")
 # checks compile a static library instead.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
-set(DZ_TARGET_CPU_FLAGS "-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb")
+if(NOT DEFINED DZ_TARGET_CPU)
+  set(DZ_TARGET_CPU cortex-m7)
+endif()
+if(DZ_TARGET_CPU STREQUAL "cortex-m7")
+  set(DZ_TARGET_CPU_FLAGS "-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb")
+elseif(DZ_TARGET_CPU STREQUAL "cortex-m4f")
+  set(DZ_TARGET_CPU_FLAGS "-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb")
+else()
+  message(FATAL_ERROR "DZ_TARGET_CPU must be cortex-m7 or cortex-m4f, got '${DZ_TARGET_CPU}'")
+endif()
 # -fstack-usage writes <object>.su (per-function frame sizes) next to each object; it does not
 # change the generated code. -ffunction-sections lets target-check.sh attribute every libm call
 # to the function that makes it.
 set(CMAKE_CXX_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fstack-usage")
 set(CMAKE_C_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections")
+# Images (hal/target/): newlib-nano, no crt0 (hal/target/startup.cpp is the start-up code),
+# unused sections dropped; the linker script is added per image.
+set(CMAKE_EXE_LINKER_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} --specs=nano.specs -nostartfiles -Wl,--gc-sections")
 
 # Libraries/headers come from the cross sysroot only; programs (cmake helpers) from the host.
 set(CMAKE_FIND_ROOT_PATH /usr/lib/arm-none-eabi)
