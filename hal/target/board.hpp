@@ -24,6 +24,9 @@ inline constexpr std::uint32_t kStackPaint = 0xDEADBEEFu;
 // mark), found by scanning for the first word that no longer holds kStackPaint.
 std::size_t stack_size();
 std::size_t stack_high_water();
+// Paints the unused part of the main stack again (below the caller's frame), so that the next
+// stack_high_water() measures what runs after this call.
+void stack_repaint();
 
 // Reports `what` and exits with `code` (never returns).
 [[noreturn]] void panic(const char* what, std::int32_t code);

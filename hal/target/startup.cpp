@@ -77,6 +77,14 @@ std::size_t stack_high_water() {
   return static_cast<std::size_t>(&__stack_top - p) * sizeof(std::uint32_t);
 }
 
+void stack_repaint() {
+  std::uint32_t* sp;
+  __asm__ volatile("mov %0, sp" : "=r"(sp));
+  std::uint32_t* const end = sp - kPaintGuardWords;
+  for (std::uint32_t* p = &__stack_bottom; p < end && p < &__stack_top; ++p)  // bound: stack words
+    *p = kStackPaint;
+}
+
 void panic(const char* what, std::int32_t code) {
   Line().str("dz-target: PANIC: ").str(what).put();
   sh_exit(code);
