@@ -30,7 +30,8 @@ endif()
 # -fstack-usage writes <object>.su (per-function frame sizes) next to each object; it does not
 # change the generated code. -ffunction-sections lets target-check.sh attribute every libm call
 # to the function that makes it.
-set(CMAKE_CXX_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fstack-usage")
+# -fcallgraph-info=su writes <object>.ci (call graph with frame sizes) for toolchain/stack-bound.py.
+set(CMAKE_CXX_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su")
 set(CMAKE_C_FLAGS_INIT "${DZ_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections")
 # Images (hal/target/): newlib-nano, no crt0 (hal/target/startup.cpp is the start-up code),
 # unused sections dropped; the linker script is added per image.

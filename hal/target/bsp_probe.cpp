@@ -44,7 +44,7 @@ int hello() {
 
 int dz_main() {
   dz::target::enable_fault_handlers();
-  char cmd[64];
+  static char cmd[1024];  // QEMU passes "KERNEL_PATH ARGS"
   if (!dz::target::sh_get_cmdline(cmd, sizeof cmd)) cmd[0] = '\0';
   // QEMU passes "-append" text after the kernel name; use the last word.
   const char* arg = cmd;

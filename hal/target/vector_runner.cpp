@@ -83,7 +83,7 @@ bool split_args(char* cmd, std::size_t cap, const char*& a, const char*& b) {
 int dz_main() {
   dz::target::enable_fault_handlers();
   dz::target::systick_start();
-  char cmd[256];
+  static char cmd[1024];  // QEMU passes "KERNEL_PATH ARGS"
   const char* in_path = nullptr;
   const char* out_path = nullptr;
   if (!dz::target::sh_get_cmdline(cmd, sizeof cmd) || !split_args(cmd, sizeof cmd, in_path, out_path))

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# tests/target: CASE TARGET_BUILD_DIR DZ WORK_DIR
+#   bsp       bsp_probe: hello exits 0 (FPU, SysTick, stack paint); usagefault, divzero, busfault,
+#             hardfault exit 70 printing CFSR/HFSR; malloc, free, new, delete, exception exit 71
+#   vectors   the small vector set (toolchain/target-vectors.sh small): every field bit-identical
+#             on the emulated M7, 15-capsule human within 480 000 instructions per delta
+#   evidence  the runner image passes toolchain/target-evidence.sh (no heap, float-only, size,
+#             stack bound); the detector bites: bsp_probe (which calls malloc) fails the heap check;
+#             the static stack bound covers the painted high-water mark of every vector
+set -euo pipefail
+case_=$1 tb=$2 dz=$3 work=$4
+root=$(cd "$(dirname "$0")/../.." && pwd)
+img="$tb/hal/target"
+[ -f "$img/dz_vector_runner.elf" ] && [ -f "$img/dz_bsp_probe.elf" ] || {
+  echo "target images missing in $img: build them first (cmake --preset cortex-m7 && cmake --build --preset cortex-m7)" >&2
+  exit 1
+}
+mkdir -p "$work"
+qemu() { timeout 60 qemu-system-arm -M mps2-an500 -nographic -icount shift=0 -semihosting-config enable=on,target=native "$@"; }
+fail=0
+case "$case_" in
+  bsp)
+    out=$(qemu -kernel "$img/dz_bsp_probe.elf" -append hello 2>&1) || { echo "hello: exit $?"; fail=1; }
+    echo "$out"
+    grep -q 'bits 0x40600000' <<<"$out" || { echo "hello: FPU result wrong"; fail=1; }
+    for c in usagefault divzero busfault hardfault malloc free new delete exception; do
+      set +e
+      out=$(qemu -kernel "$img/dz_bsp_probe.elf" -append "$c" 2>&1)
+      rc=$?
+      set -e
+      case $c in malloc|free|new|delete|exception) want=71 pat='PANIC' ;; *) want=70 pat='CFSR 0x' ;; esac
+      if [ "$rc" != "$want" ] || ! grep -q "$pat" <<<"$out"; then
+        echo "$c: exit $rc (want $want), output:"; echo "$out"; fail=1
+      else
+        echo "$c: exit $rc, $(grep -m1 -E 'FAULT|PANIC' <<<"$out")"
+      fi
+    done
+    ;;
+  vectors)
+    DZ="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-vectors.sh" small "$work" || fail=1
+    ;;
+  evidence)
+    bash "$root/toolchain/target-evidence.sh" image "$img/dz_vector_runner.elf" cortex-m7 "$work" || fail=1
+    if bash "$root/toolchain/target-evidence.sh" image "$img/dz_bsp_probe.elf" cortex-m7 "$work/probe" >/dev/null 2>&1; then
+      echo "heap detector did not flag bsp_probe (which links malloc)"; fail=1
+    else
+      echo "heap detector flags bsp_probe: $(cat "$work/probe/dz_bsp_probe-cortex-m7-heap.txt")"
+    fi
+    DZ="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-vectors.sh" small "$work/vectors" >/dev/null || fail=1
+    bound=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$work/dz_vector_runner-cortex-m7-stack.txt")
+    hw=$(awk -F, 'NR > 1 && $4 > m {m = $4} END {print m + 0}' "$work/vectors/report/vectors.csv")
+    echo "static stack bound $bound B, measured high-water max $hw B"
+    [ -n "$bound" ] && [ "$hw" -gt 0 ] && [ "$bound" -ge "$hw" ] || { echo "bound does not cover the measured stack"; fail=1; }
+    ;;
+  *) echo "unknown case $case_" >&2; exit 2 ;;
+esac
+exit $fail
