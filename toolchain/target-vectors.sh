@@ -18,7 +18,7 @@ t0=$SECONDS
 python3 "$root/toolchain/vectors/make_sets.py" --dz "$DZ" --out "$work/sets" --size "$size"
 args=()
 for s in paper property human edge dh; do args+=("$s=$work/sets/$s.jsonl"); done
-"$DZ" vectors export --out "$work/vectors.dzv" --derive-bad "${args[@]}"
+"$DZ" vectors export --out "$work/vectors.dzv" --derive-bad --numerics "$work/report/numerics.txt" "${args[@]}"
 t1=$SECONDS
 # QEMU's semihosting paths are relative to its working directory.
 (cd "$work" && timeout "${QEMU_TIMEOUT:-3000}" qemu-system-arm -M mps2-an500 -nographic -icount shift=0 \

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Command 2: set up a fresh Debian machine, then build and run every test under both host presets:
+# Command 2: set up a fresh Debian machine, build the cortex-m7 target images, then build and run
+# every test under both host presets:
 # host-release (g++, Release, warnings as errors) and host-asan (clang++, ASan + UBSan). Stops at
 # the first failure. Prints the wall time of every phase ("test.sh: <preset> <phase>: N s").
 set -euo pipefail
@@ -23,6 +24,10 @@ run_ctest() {
     return 1
   fi
 }
+# The target images (Cortex-M7, QEMU mps2-an500; docs/target-build.md) first: the ctest label
+# `target` of both host presets runs them (bsp self-test, small vector set, evidence).
+phase "cortex-m7 configure" cmake --preset cortex-m7
+phase "cortex-m7 build" cmake --build --preset cortex-m7 -j"$jobs"
 for preset in host-release host-asan; do
   phase "$preset configure" cmake --preset "$preset"
   phase "$preset build" cmake --build --preset "$preset" -j"$jobs"

@@ -36,3 +36,5 @@ endfunction()
 dz_target_image(dz_bsp_probe SOURCES bsp_probe.cpp)
 # The certification-vector runner (docs/vectors.md): the core in float, no heap.
 dz_target_image(dz_vector_runner EVIDENCE SOURCES vector_runner.cpp)
+# newlib sinf/cosf/asinf sample dump for the libm comparison (toolchain/vectors/libm_diff.py).
+dz_target_image(dz_trig_probe SOURCES trig_probe.cpp)

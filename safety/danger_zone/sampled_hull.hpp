@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "safety/core/trig.hpp"
 #include "safety/danger_zone/danger_zone.hpp"
 #include "safety/danger_zone/local_frame.hpp"
 #include "safety/danger_zone/uv_topology.hpp"
@@ -22,7 +23,7 @@ namespace dz {
 // cell (steps dlat, dlon) to the nearest cell corner: cos(gamma) >= cos(dlat/2) + cos(dlon/2) - 1.
 template <class S>
 inline S cell_cos_bound(S dlat, S dlon) {
-  return std::cos(S(0.5) * dlat) + std::cos(S(0.5) * dlon) - S(1);
+  return core_cos(S(0.5) * dlat) + core_cos(S(0.5) * dlon) - S(1);
 }
 
 // Relative rounding margin added to every sample radius (covers trig/sum rounding).
@@ -102,7 +103,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   }
   const LocalFrame<S> f = local_frame(n);
   const S half_pi = S(0.5) * kPi<S>;
-  const S phi = std::asin(std::fmax(S(-1), std::fmin(S(1), sin_phi)));
+  const S phi = core_asin(std::fmax(S(-1), std::fmin(S(1), sin_phi)));
   const S dlat_a = (phi + half_pi) / S(Rings);
   const S dlat_b = (half_pi - phi) / S(Rings);
   const S dlon = S(2) * kPi<S> / S(Sectors);
@@ -126,13 +127,14 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   Vec3<S> radial[Sectors];
   for (std::size_t j = 0; j < Sectors; ++j) {  // bound: Sectors
     const S th = dlon * S(j);
-    radial[j] = std::cos(th) * f.s + std::sin(th) * f.t;
+    radial[j] = core_cos(th) * f.s + core_sin(th) * f.t;
   }
   vertex[0] = ca - ra * f.n;  // pole a (latitude -pi/2)
   for (std::size_t m = 0; m < 2 * Rings; ++m) {  // bound: 2 * Rings
     const bool on_a = m < Rings;
     const S lat = on_a ? -half_pi + dlat_a * S(m + 1) : half_pi - dlat_b * S(2 * Rings - m);
-    const S sl = std::sin(lat), cl = std::cos(lat);
+    S sl, cl;
+    core_sin_cos(lat, sl, cl);
     const Vec3<S>& c = on_a ? ca : cb;
     const S r = on_a ? ra : rb;
     for (std::size_t j = 0; j < Sectors; ++j) {  // bound: Sectors

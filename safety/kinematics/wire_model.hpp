@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Geometry>  // cross(); vec.hpp only includes Eigen/Core
 
+#include "safety/core/trig.hpp"
 #include "safety/danger_zone/link_state.hpp"
 #include "safety/kinematics/dh_chain.hpp"
 
@@ -61,10 +62,12 @@ inline void dh_step(DhConvention conv, const DhRow<S>& r, S q, Mat3<S>& R, Vec3<
   // cos/sin(q + theta) by angle addition: the rounding of the sum q + theta (u |q + theta|, i.e.
   // 5.7e-4 m of frame error at q = 1e4 rad in float) never occurs; the error is a few u whatever
   // |q| <= kMaxJointAngle (capacities.hpp). theta = 0 gives cos q, sin q exactly.
-  const S cq = std::cos(q), sq = std::sin(q);
-  const S co = std::cos(r.theta_offset), so = std::sin(r.theta_offset);
+  // core_sin_cos (safety/core/trig.hpp): the same bits on host and target in float.
+  S cq, sq, co, so, ca, sa;
+  core_sin_cos(q, sq, cq);
+  core_sin_cos(r.theta_offset, so, co);
   const S ct = cq * co - sq * so, st = sq * co + cq * so;
-  const S ca = std::cos(r.alpha), sa = std::sin(r.alpha);
+  core_sin_cos(r.alpha, sa, ca);
   if (conv == DhConvention::Standard) {
     // Rz(th) Rx(alpha); t = (a cos th, a sin th, d)
     R << ct, -st * ca, st * sa,  //

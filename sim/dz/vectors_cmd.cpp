@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/dz/commands.hpp"
+#include "safety/search/delta_search.hpp"
 #include "sim/lib/check_run.hpp"
 #include "sim/lib/scenario_io.hpp"
 #include "sim/lib/vector_export.hpp"
@@ -23,6 +24,8 @@ const char* vectors_usage() {
          "         scenario, run in float; the host float result is stored with it and must equal\n"
          "         `dz check`'s output field by field (else exit 1). --derive-bad adds NaN, Inf and\n"
          "         out-of-range variants of the first edge vector (JSON cannot carry NaN).\n"
+         "         --numerics FILE: also the double delta of every scenario and the float delta\n"
+         "         re-checked in double (exit 1 if one is not collision-free); docs/numerics.md\n"
          "       dz vectors run FILE.dzv --out RESULTS.dzr     host float build, runner's format\n"
          "       dz vectors compare FILE.dzv RESULTS.dzr [--report DIR] [--human-budget N]\n"
          "         every field bit-identical, else exit 1; prints instructions per delta (typical,\n"
@@ -107,8 +110,45 @@ void derive_bad(const vec::VectorInput& base, std::uint32_t& id, std::vector<std
   }
 }
 
+// docs/numerics.md "Float vs double over the vectors": the double build's delta of the same
+// scenario, and the float delta re-checked in double. The re-check runs the double search with
+// qd_n scaled by delta_f: its zone at delta = 1 is the zone at delta_f (k(delta) scales with
+// delta, eqs. 10-12; T_b(delta) of eq. 14 is T_b(1) of the scaled qd_n), so the double core
+// answers delta = 1 exactly when zone(delta_f) is verified collision-free in double. Skipped for
+// adaptive braking with a margin (the margin of `dz check` depends on qd_n through T_b).
+struct Numerics {
+  std::size_t n = 0, ok_both = 0, within = 0, float_above = 0, rechecked = 0, recheck_free = 0, skipped = 0;
+  double worst = 0;
+  std::string worst_id, failures;
+};
+
+void numerics_of(const sim::ScenarioSpec& s, const vec::VectorResult& rf, Numerics& num) {
+  ++num.n;
+  sim::ScenarioSpec d = s;
+  d.scalar = sim::ScalarType::Double;
+  const sim::Json rd = sim::run_check(d);
+  if (rf.status != 0 || rd["status"].get<std::string>() != "ok") return;
+  ++num.ok_both;
+  const double df = double(rf.delta), dd = rd["delta"].get<double>();
+  const double cells = 2.0 * std::ldexp(1.0, -int(bisection_steps(s.tolerance)));
+  const double gap = std::fabs(df - dd);
+  if (gap <= cells) ++num.within;
+  if (df > dd + cells) ++num.float_above;
+  if (gap > num.worst) { num.worst = gap; num.worst_id = s.id.dump(); }
+  if (!(df > 0)) return;  // stop: nothing to verify
+  if (s.margin.present && s.braking.mode == sim::BrakingSpec::Mode::Adaptive) { ++num.skipped; return; }
+  sim::ScenarioSpec c = d;
+  for (double& x : c.qd_nominal) x *= df;
+  const sim::Json rc = sim::run_check(c);
+  ++num.rechecked;
+  if (rc["status"].get<std::string>() == "ok" && rc["delta"].get<double>() == 1.0) ++num.recheck_free;
+  else num.failures += "  " + s.id.dump() + ": delta_f " + std::to_string(df) + " not verified free in double\n";
+}
+
 int run_export(const Args& a) {
   if (!a.has("out")) throw UsageError("vectors export needs --out FILE.dzv");
+  Numerics num;
+  const bool want_numerics = a.has("numerics");
   std::vector<std::vector<std::uint8_t>> payloads;
   std::uint32_t id = 0;
   std::unique_ptr<vec::VectorInput> first_edge;
@@ -138,6 +178,7 @@ int run_export(const Args& a) {
         return kExitFailure;
       }
       payloads.push_back(sim::encode_vector_payload(*v, r));
+      if (want_numerics) numerics_of(s, r, num);
       if (tag == vec::SetTag::DomainEdge && !first_edge && r.status == 0) first_edge = std::move(v);
       ++id;
       ++n;
@@ -149,6 +190,21 @@ int run_export(const Args& a) {
     std::size_t n = 0;
     derive_bad(*first_edge, id, payloads, n);
     std::printf("vectors export: edge: %zu derived NaN/Inf/out-of-range vectors\n", n);
+  }
+  if (want_numerics) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "float vs double over %zu scenarios (%zu ok in both): |delta_f - delta_d| <= 2 bisection cells in "
+                  "%zu, largest %.3g (%s), delta_f above delta_d + 2 cells in %zu; float delta re-checked in double: "
+                  "%zu of %zu verified collision-free (%zu skipped: adaptive braking with a margin)\n",
+                  num.n, num.ok_both, num.within, num.worst, num.worst_id.c_str(), num.float_above,
+                  num.recheck_free, num.rechecked, num.skipped);
+    std::fputs(buf, stdout);
+    std::ofstream(a.get("numerics", "")) << buf << num.failures;
+    if (num.recheck_free != num.rechecked) {
+      std::fputs(num.failures.c_str(), stderr);
+      return kExitFailure;
+    }
   }
   const std::vector<std::uint8_t> file = sim::frame_file(vec::kMagicVectors, payloads);
   sim::write_binary_file(a.get("out", ""), file);
@@ -197,6 +253,30 @@ int run_compare(const Args& a) {
   std::vector<std::uint32_t> all;
   std::uint32_t max_stack = 0, worst_human = 0;
   std::string report;
+  // docs/wcet.md: the support-call bound of delta_search.hpp converted to instructions with the
+  // largest measured instructions per support call (c_max) plus the largest count of a vector
+  // without support calls (o_max: validation, FK, refusals).
+  double c_max = 0;
+  std::uint32_t o_max = 0;
+  std::vector<std::uint64_t> call_bound(got.size(), 0);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const vec::VectorInput& v = *l.in[i];
+    if (got[i].support_calls == 0) o_max = std::max(o_max, got[i].instructions);
+    else c_max = std::max(c_max, double(got[i].instructions) / double(got[i].support_calls));
+    bool thick = false;
+    for (std::size_t k = 0; k < kMaxLinks; ++k) thick = thick || v.clearance[k] > 0.0f;
+    const std::uint64_t L = got[i].n_links, M = v.n_obstacles, B = bisection_steps(v.tolerance);
+    const std::uint64_t P = v.method == vec::Method::Exact ? kExactPieces : 1;
+    call_bound[i] = L * M * kGjkMaxSupportCallsPerQuery * ((thick ? 1 : 0) + (1 + B) * P + P);
+  }
+  std::size_t above = 0;
+  double worst_ratio = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    if (got[i].support_calls > call_bound[i] && got[i].support_calls > 0) ++above;
+    const double b = double(call_bound[i]) * c_max + o_max;
+    worst_ratio = std::max(worst_ratio, double(got[i].instructions) / b);
+    if (double(got[i].instructions) > b) ++above;
+  }
   for (std::size_t i = 0; i < got.size(); ++i) {
     const std::string d = field_diff(got[i], l.expected[i]);
     if (!d.empty()) {
@@ -238,6 +318,10 @@ int run_compare(const Args& a) {
   std::snprintf(buf, sizeof buf, "  stack high-water max %u B; 15-capsule human worst %u instructions (budget %lld)\n",
                 max_stack, worst_human, budget);
   summary += buf;
+  std::snprintf(buf, sizeof buf,
+                "  static bound in instructions = support-call bound x c_max %.1f + o_max %u: worst measured/bound "
+                "%.2e, %zu vectors above it\n", c_max, o_max, worst_ratio, above);
+  summary += buf;
   std::fputs(summary.c_str(), stdout);
   if (a.has("report")) {
     const std::string dir = a.get("report", "");
@@ -245,7 +329,7 @@ int run_compare(const Args& a) {
     std::ofstream(dir + "/vectors-summary.txt")
         << got.size() << " vectors, " << mismatches << " mismatches\n" << summary;
   }
-  if (mismatches != 0) return kExitFailure;
+  if (mismatches != 0 || above != 0) return kExitFailure;
   if (worst_human > budget) {
     std::fprintf(stderr, "dz: error: 15-capsule human needs %u instructions > budget %lld\n", worst_human, budget);
     return kExitFailure;
@@ -261,7 +345,7 @@ int run_vectors(const std::vector<std::string>& argv) {
     return argv.empty() ? kExitUsage : kExitOk;
   }
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
-  const Args a = parse_args(rest, {"out", "report", "human-budget"}, {"derive-bad", "help"});
+  const Args a = parse_args(rest, {"out", "report", "human-budget", "numerics"}, {"derive-bad", "help"});
   if (argv[0] == "export") return run_export(a);
   if (argv[0] == "run") return run_host(a);
   if (argv[0] == "compare") return run_compare(a);

@@ -1,5 +1,6 @@
 dz_test_area(unit)
 dz_add_test(test_core test_core.cpp)
+dz_add_test(test_trig test_trig.cpp)
 
 # Static rule check of safety/ and firmware/ (no heap, exceptions, RTTI, dynamic Eigen, ...).
 add_test(NAME safety_forbidden_constructs

@@ -6,12 +6,13 @@
 #             on the emulated M7, 15-capsule human within 480 000 instructions per delta
 #   evidence  the runner image passes toolchain/target-evidence.sh (no heap, float-only, size,
 #             stack bound); the detector bites: bsp_probe (which calls malloc) fails the heap check;
-#             the static stack bound covers the painted high-water mark of every vector
+#             trig_probe (which calls sin(double)) fails the double-libm check; the static stack
+#             bound covers the painted high-water mark of every vector
 set -euo pipefail
 case_=$1 tb=$2 dz=$3 work=$4
 root=$(cd "$(dirname "$0")/../.." && pwd)
 img="$tb/hal/target"
-[ -f "$img/dz_vector_runner.elf" ] && [ -f "$img/dz_bsp_probe.elf" ] || {
+[ -f "$img/dz_vector_runner.elf" ] && [ -f "$img/dz_bsp_probe.elf" ] && [ -f "$img/dz_trig_probe.elf" ] || {
   echo "target images missing in $img: build them first (cmake --preset cortex-m7 && cmake --build --preset cortex-m7)" >&2
   exit 1
 }
@@ -45,6 +46,11 @@ case "$case_" in
       echo "heap detector did not flag bsp_probe (which links malloc)"; fail=1
     else
       echo "heap detector flags bsp_probe: $(cat "$work/probe/dz_bsp_probe-cortex-m7-heap.txt")"
+    fi
+    if bash "$root/toolchain/target-evidence.sh" image "$img/dz_trig_probe.elf" cortex-m7 "$work/trig" >/dev/null 2>&1; then
+      echo "double-libm detector did not flag trig_probe (which calls sin(double))"; fail=1
+    else
+      echo "double-libm detector flags trig_probe: $(head -1 "$work/trig/dz_trig_probe-cortex-m7-double.txt")"
     fi
     DZ="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-vectors.sh" small "$work/vectors" >/dev/null || fail=1
     bound=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$work/dz_vector_runner-cortex-m7-stack.txt")
