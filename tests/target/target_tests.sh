@@ -6,7 +6,8 @@
 #             on the emulated M7, 15-capsule human within 480 000 instructions per delta
 #   evidence  the runner image passes toolchain/target-evidence.sh (no heap, float-only, size,
 #             stack bound); the detector bites: bsp_probe (which calls malloc) fails the heap check;
-#             trig_probe (which calls sin(double)) fails the double-libm check; the static stack
+#             trig_probe (which calls sin(double)) fails the double-libm check; stack-bound.py
+#             refuses recursion, alloca and an indirect call (three generated programs); the static stack
 #             bound covers the painted high-water mark of every vector
 set -euo pipefail
 case_=$1 tb=$2 dz=$3 work=$4
@@ -52,6 +53,27 @@ case "$case_" in
     else
       echo "double-libm detector flags trig_probe: $(head -1 "$work/trig/dz_trig_probe-cortex-m7-double.txt")"
     fi
+    # stack-bound.py must refuse recursion, a dynamic frame (alloca) and an indirect call.
+    mkdir -p "$work/stack-selftest"
+    printf '%s\n' 'extern "C" int rec(int n) { return n <= 0 ? 0 : 1 + rec(n - 1); }' \
+      'extern "C" int root() { return rec(5); }' >"$work/stack-selftest/recursion.cpp"
+    printf '%s\n' 'extern "C" void use(char* p) { p[0] = 1; }' \
+      'extern "C" int root(int n) { char* p = static_cast<char*>(__builtin_alloca(n)); use(p); return p[0]; }' \
+      >"$work/stack-selftest/dynamic.cpp"
+    printf '%s\n' 'extern "C" int a() { return 1; }' 'int (*volatile g)() = a;' \
+      'extern "C" int root() { return g(); }' >"$work/stack-selftest/indirect.cpp"
+    for t in recursion:recursion dynamic:'dynamic frame' indirect:'indirect call'; do
+      n=${t%%:*} want=${t#*:}
+      (cd "$work/stack-selftest" && rm -f ./*.ci &&
+        arm-none-eabi-g++ -mcpu=cortex-m7 -mthumb -O1 -fno-inline -fno-exceptions -fcallgraph-info=su -c "$n.cpp" -o "$n.o" &&
+        arm-none-eabi-g++ -mcpu=cortex-m7 -mthumb -nostartfiles -nostdlib -Wl,-e,root "$n.o" -o "$n.elf")
+      set +e
+      out=$(cd "$work/stack-selftest" && python3 "$root/toolchain/stack-bound.py" --elf "$n.elf" --ci-root . --root '^root$')
+      rc=$?
+      set -e
+      if [ "$rc" = 1 ] && grep -q "ERROR: .*$want" <<<"$out"; then echo "stack-bound refuses $n: $(grep ERROR <<<"$out")"
+      else echo "stack-bound did not refuse $n (exit $rc): $out"; fail=1; fi
+    done
     DZ="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-vectors.sh" small "$work/vectors" >/dev/null || fail=1
     bound=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$work/dz_vector_runner-cortex-m7-stack.txt")
     hw=$(awk -F, 'NR > 1 && $4 > m {m = $4} END {print m + 0}' "$work/vectors/report/vectors.csv")
