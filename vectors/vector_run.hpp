@@ -3,8 +3,8 @@
 // make_safety_params / make_paper_reproduction_params, human margin, obstacle set (first refusal
 // wins), the raw delta_search overload with cfg.braking = params.braking(). Shared by the host
 // exporter (which also cross-checks every result against `dz check`) and the target runner, so
-// both sides execute the same source. Target-safe: no heap; the obstacle set is the caller's
-// (static storage on the target, ~60 kB).
+// both sides execute the same source. Target-safe: no heap; the obstacle set (~60 kB) and the
+// search workspace (search_workspace.hpp, ~21 kB) are the caller's (static storage on the target).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "safety/search/delta_search.hpp"
 #include "safety/search/obstacle_set.hpp"
 #include "safety/search/safety_params.hpp"
+#include "safety/search/search_workspace.hpp"
 #include "vectors/vector_format.hpp"
 
 namespace dz::vec {
@@ -113,7 +114,8 @@ struct NoTimer {
 // The computation; `set` is cleared first. `timer` brackets the delta computation alone
 // (FK, braking law and the search), as `dz check`'s compute_ns does.
 template <class Timer = NoTimer>
-inline VectorResult run_vector(const VectorInput& v, ObstacleSet<float>& set, Timer&& timer = Timer{}) {
+inline VectorResult run_vector(const VectorInput& v, ObstacleSet<float>& set, SearchWorkspace& ws,
+                               Timer&& timer = Timer{}) {
   VectorResult out;
   out.id = v.id;
   const Chain chain = vector_chain(v);
@@ -139,7 +141,7 @@ inline VectorResult run_vector(const VectorInput& v, ObstacleSet<float>& set, Ti
                : v.method == Method::Exact ? ZoneMethod::Exact
                                            : ZoneMethod::Analytic;
   timer.start();
-  const DeltaResult<float> r = delta_search(chain, q, qd, set, cfg);
+  const DeltaResult<float> r = delta_search(chain, q, qd, set, cfg, ws);
   timer.stop();
   const Status st = ost != Status::Ok ? ost : r.status;
   const bool ok = st == Status::Ok;

@@ -24,8 +24,10 @@ namespace {
 using dz::target::Line;
 namespace vec = dz::vec;
 
-// Static storage: the obstacle set (~60 kB), one decoded vector and one record buffer.
+// Static storage: the obstacle set (~60 kB), the search workspace (~21 kB, the warm-start tables),
+// one decoded vector and one record buffer.
 dz::ObstacleSet<float> g_set;
+dz::SearchWorkspace g_ws;
 vec::VectorInput g_input;
 std::uint8_t g_record[vec::kMaxRecordBytes];
 std::uint8_t g_out[512];
@@ -116,7 +118,7 @@ int dz_main() {
 
     dz::target::stack_repaint();
     SysTickTimer timer;
-    vec::VectorResult got = vec::run_vector(g_input, g_set, timer);
+    vec::VectorResult got = vec::run_vector(g_input, g_set, g_ws, timer);
     const std::size_t stack = dz::target::stack_high_water();
     got.instructions = static_cast<std::uint32_t>(timer.ticks * kInstructionsPerTick);
     got.stack_bytes = static_cast<std::uint32_t>(stack);

@@ -114,7 +114,8 @@ void scenario_to_vector(const ScenarioSpec& s, std::uint32_t id, vec::SetTag set
 
 vec::VectorResult host_float_result(const vec::VectorInput& v) {
   auto set = std::make_unique<ObstacleSet<float>>(gjk_touch_tolerance<float>());
-  return vec::run_vector(v, *set);
+  auto ws = std::make_unique<SearchWorkspace>();
+  return vec::run_vector(v, *set, *ws);
 }
 
 std::string compare_with_check(const vec::VectorResult& r, const Json& c) {
