@@ -10,8 +10,8 @@
 #   size   text/data/bss; flash = text + data <= 1 MiB, RAM = data + bss (incl. the stack) <= 256 KiB;
 #          the 15 largest symbols
 #   stack  toolchain/stack-bound.py from -fstack-usage/-fcallgraph-info=su: fails on recursion,
-#          dynamic frames, unresolved indirect calls, or a bound above the painted stack; reports the
-#          float delta-search's bound against its 16 KiB budget (DZ_STACK_BUDGET_ENFORCE=1 fails on it)
+#          dynamic frames, unresolved indirect calls, a bound above the painted stack, or a float
+#          delta-search bound above its 16 KiB budget (DZ_STACK_BUDGET_ENFORCE=0 only reports it)
 # Usage: toolchain/target-evidence.sh image IMAGE.elf CPU REPORT_DIR
 set -euo pipefail
 [ "${1:-}" = image ] && [ $# -eq 4 ] || { echo "usage: $0 image IMAGE.elf CPU REPORT_DIR" >&2; exit 2; }
@@ -47,7 +47,7 @@ fi
 read -r text data bss _ < <(arm-none-eabi-size "$elf" | awk 'NR == 2')
 flash=$((text + data)) ram=$((data + bss))
 {
-  echo "image $name ($cpu): text $text data $data bss $bss (bss includes the $((0x8000)) B main stack)"
+  echo "image $name ($cpu): text $text data $data bss $bss (bss includes the main stack)"
   echo "flash (text + data) $flash B of budget 1048576 B; RAM (data + bss) $ram B of budget 262144 B"
   echo "largest symbols (bytes, type, name):"
   arm-none-eabi-nm -S --size-sort -C -t d "$elf" | tail -15 | sort -k2,2nr | awk '{s=$2+0; $1=$2=""; printf "  %8d %s\n", s, substr($0, 3, 160)}'
@@ -56,7 +56,7 @@ flash=$((text + data)) ram=$((data + bss))
 
 if [ -d "$bdir/hal/target/CMakeFiles/$name.dir" ]; then
   budget_args=()
-  [ "${DZ_STACK_BUDGET_ENFORCE:-0}" = 1 ] && budget_args=(--budget 16384)
+  [ "${DZ_STACK_BUDGET_ENFORCE:-1}" = 1 ] && budget_args=(--budget 16384)
   if ! python3 "$here/stack-bound.py" --elf "$elf" --ci-root "$bdir/safety" \
       --ci-root "$bdir/hal/target/CMakeFiles/dz_bsp.dir" --ci-root "$bdir/hal/target/CMakeFiles/dz_heap_trap.dir" \
       --ci-root "$bdir/hal/target/CMakeFiles/$name.dir" \
@@ -66,7 +66,9 @@ if [ -d "$bdir/hal/target/CMakeFiles/$name.dir" ]; then
   fi
   whole=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$rep-stack.txt")
   delta=$(awk '/^stack bound .* from .*delta_search/ {print $3; exit}' "$rep-stack.txt")
-  stack=$((0x8000))
+  sb=$(arm-none-eabi-nm "$elf" | awk '$3 == "__stack_bottom" {print $1}')
+  st=$(arm-none-eabi-nm "$elf" | awk '$3 == "__stack_top" {print $1}')
+  stack=$((16#$st - 16#$sb))
   {
     echo "float delta-search bound ${delta:-?} B vs budget 16384 B: $([ "${delta:-99999}" -le 16384 ] && echo within || echo EXCEEDED)"
     echo "whole image (reset -> main -> delta search, + one interrupt) ${whole:-?} B vs painted stack $stack B"

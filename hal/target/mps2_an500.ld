@@ -6,7 +6,7 @@
  * code and read back for the high-water mark). No heap: there is no heap section and no _sbrk. */
 ENTRY(dz_reset_handler)
 
-DZ_STACK_SIZE = DEFINED(DZ_STACK_SIZE) ? DZ_STACK_SIZE : 0x8000;   /* 32 KiB */
+DZ_STACK_SIZE = DEFINED(DZ_STACK_SIZE) ? DZ_STACK_SIZE : 0x4000;   /* 16 KiB: static bound ~10.7 KiB */
 
 MEMORY
 {
