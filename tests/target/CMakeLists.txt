@@ -4,8 +4,12 @@
 dz_test_area(target)
 set(DZ_TARGET_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/cortex-m7 CACHE PATH "cortex-m7 preset build directory")
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/target_tests.sh)
+# TIMEOUT: measured on the loaded 2-core machine (load average 7): bsp 14 s, vectors 10 s,
+# evidence 59 s (it re-runs the small set and compiles the stack-bound self-test programs).
 foreach(case bsp vectors evidence)
   add_test(NAME target_${case} COMMAND bash ${script} ${case} ${DZ_TARGET_BUILD_DIR} $<TARGET_FILE:dz>
                                        ${CMAKE_CURRENT_BINARY_DIR}/${case})
-  dz_set_test(target_${case} TIMEOUT 120)
 endforeach()
+dz_set_test(target_bsp TIMEOUT 120)
+dz_set_test(target_vectors TIMEOUT 120)
+dz_set_test(target_evidence TIMEOUT 300)
