@@ -15,11 +15,17 @@ phase() {
   echo "test.sh: $what: $((SECONDS - t0)) s"
 }
 # ctest exits 0 on skipped tests. Only host-asan may skip (the no-heap proofs, whose allocation
-# hook is inert under ASan); a skip in host-release fails the run.
+# hook is inert under ASan); a skip in host-release fails the run, with one documented exception:
+# hal_socketcan_live, which skips when the kernel has no PF_CAN / no vcan0 (docs/hal.md).
+allowed_release_skip='hal_socketcan_live'
 run_ctest() {
   local preset="$1" log="build/$1/ctest.log"
   ctest --preset "$preset" -j"$jobs" 2>&1 | tee "$log"
-  if [ "$preset" = host-release ] && grep -q "tests did not run" "$log"; then
+  local skipped disallowed
+  skipped=$(sed -n '/tests did not run/,$p' "$log" | grep -E '^[[:space:]]*[0-9]+ - ' || true)
+  disallowed=$(printf '%s\n' "$skipped" |
+    grep -vE "^[[:space:]]*[0-9]+ - (${allowed_release_skip}) \(Skipped\)\$" | grep -c . || true)
+  if [ "$preset" = host-release ] && [ "$disallowed" -gt 0 ]; then
     echo "test.sh: host-release skipped a test (see the list above): every test must run here" >&2
     return 1
   fi
@@ -33,4 +39,10 @@ for preset in host-release host-asan; do
   phase "$preset build" cmake --build --preset "$preset" -j"$jobs"
   phase "$preset test" run_ctest "$preset"
 done
+# Fuzz smoke run (docs/fuzzing.md): builds the `fuzz` preset (7 libFuzzer targets of the protocol
+# decoders, clang++ with ASan + UBSan) and runs each for DZ_FUZZ_SECONDS (default 20) from its
+# committed seed corpus. Adds about 40 s of build and 7 x 20 s = 140 s of run on 2 cores.
+phase "fuzz configure" cmake --preset fuzz
+phase "fuzz build" cmake --build --preset fuzz -j"$jobs"
+phase "fuzz run" bash tests/fuzz/run.sh --no-build "${DZ_FUZZ_SECONDS:-20}"
 echo "test.sh: total: $SECONDS s"
