@@ -3,7 +3,8 @@
 #   bsp       bsp_probe: hello exits 0 (FPU, SysTick, stack paint); usagefault, divzero, busfault,
 #             hardfault exit 70 printing CFSR/HFSR; malloc, free, new, delete, exception exit 71
 #   vectors   the small vector set (toolchain/target-vectors.sh small): every field bit-identical
-#             on the emulated M7, 15-capsule human within 480 000 instructions per delta
+#             on the emulated M7, 15-capsule human within 480 000 instructions per delta; a file
+#             with one flipped bit is refused by the host (exit 2) and by the runner (exit 2)
 #   evidence  the runner image passes toolchain/target-evidence.sh (no heap, float-only, size,
 #             stack bound); the detector bites: bsp_probe (which calls malloc) fails the heap check;
 #             trig_probe (which calls sin(double)) fails the double-libm check; stack-bound.py
@@ -40,6 +41,18 @@ case "$case_" in
     ;;
   vectors)
     DZ="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-vectors.sh" small "$work" || fail=1
+    # A corrupted record must be refused by the host and by the target (CRC-32C per record).
+    python3 -c 'import sys; b = bytearray(open(sys.argv[1], "rb").read()); b[100] ^= 0x01; open(sys.argv[2], "wb").write(b)' \
+      "$work/vectors.dzv" "$work/corrupt.dzv"
+    set +e
+    hout=$("$dz" vectors run "$work/corrupt.dzv" --out "$work/corrupt.dzr" 2>&1); hrc=$?
+    tout=$(cd "$work" && qemu -kernel "$img/dz_vector_runner.elf" -append "corrupt.dzv corrupt-target.dzr" 2>&1); trc=$?
+    set -e
+    if [ "$hrc" = 2 ] && grep -q 'CRC mismatch' <<<"$hout" && [ "$trc" = 2 ] && grep -q 'CRC mismatch' <<<"$tout"; then
+      echo "corrupted vector file refused: host exit $hrc, target exit $trc"
+    else
+      echo "corrupted vector file not refused: host exit $hrc ($hout), target exit $trc ($tout)"; fail=1
+    fi
     ;;
   evidence)
     bash "$root/toolchain/target-evidence.sh" image "$img/dz_vector_runner.elf" cortex-m7 "$work" || fail=1
