@@ -1,7 +1,7 @@
 // Certification-vector runner image (docs/vectors.md). Command line (QEMU -append):
 //   "VECTORS.dzv RESULTS.dzr"
 // Reads every vector record through semihosting, checks its CRC, runs the float core
-// (vectors/vector_run.hpp, the same source as the host exporter), and writes one result record
+// (tests/vectors/vector_run.hpp, the same source as the host exporter), and writes one result record
 // per vector: the result fields plus the instructions of the delta computation (SysTick under
 // -icount shift=0: 40 instructions per tick) and the stack high-water mark of that vector (the
 // stack is repainted before each one). The host compares (`dz vectors compare`). It also
@@ -16,8 +16,8 @@
 #include "hal/target/faults.hpp"
 #include "hal/target/semihosting.hpp"
 #include "hal/target/systick.hpp"
-#include "vectors/vector_format.hpp"
-#include "vectors/vector_run.hpp"
+#include "tests/vectors/vector_format.hpp"
+#include "tests/vectors/vector_run.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "safety/search/obstacle_set.hpp"
 #include "sim/lib/check_run.hpp"
 #include "sim/lib/robot_io.hpp"
-#include "vectors/vector_run.hpp"
+#include "tests/vectors/vector_run.hpp"
 
 namespace dz::sim {
 

@@ -8,7 +8,7 @@
 
 #include "sim/lib/json_fields.hpp"
 #include "sim/lib/scenario_io.hpp"
-#include "vectors/vector_format.hpp"
+#include "tests/vectors/vector_format.hpp"
 
 namespace dz::sim {
 
@@ -16,7 +16,7 @@ namespace dz::sim {
 // target runs the certified GJK search only) or a chain that no longer validates in float.
 void scenario_to_vector(const ScenarioSpec& s, std::uint32_t id, vec::SetTag set, vec::VectorInput& out);
 
-// The host float build's result of a vector (vectors/vector_run.hpp, the runner's source).
+// The host float build's result of a vector (tests/vectors/vector_run.hpp, the runner's source).
 vec::VectorResult host_float_result(const vec::VectorInput& v);
 
 // Empty if `r` equals `dz check`'s float output `check` (sim::run_check with scalar float)

@@ -13,7 +13,7 @@
 #include "safety/search/obstacle_set.hpp"
 #include "safety/search/safety_params.hpp"
 #include "safety/search/search_workspace.hpp"
-#include "vectors/vector_format.hpp"
+#include "tests/vectors/vector_format.hpp"
 
 namespace dz::vec {
 
