@@ -1,0 +1,103 @@
+// The independent second channel (1oo2D in spirit; docs/firmware.md, "Channels").
+// Channel 1 (the product entry delta_search, validated_search.hpp): analytic round-cone zones
+// (eq. 11), bounded GJK against the core's inflated ObstacleSet, bisection (Algorithm 2).
+// Channel 2 (here): the closed form of eq. 3 on the whole link segment (closed_form.hpp: exact
+// zone, no GJK, no bisection) against a sphere COVER of the inflated shapes built independently
+// from the decoded frame (cover.hpp), plus its own homogeneous-matrix FK checked against the
+// wire model (fk_check.hpp). Both channels are conservative: channel 2's delta2_lo is below the
+// exact optimum against the cover, hence against the shapes (the cover contains them).
+// Decision (delta1 = channel 1's verified value, band = Channel2Config::agree_band):
+//   channel 2 status != Ok, or delta1 not in [0, 1]   -> Fault     delta 0
+//   FK cross-check mismatch                           -> Disagree  delta 0
+//   delta1 <= delta2_lo                               -> Confirmed delta1
+//   delta2_lo < delta1 <= delta2_lo + band            -> Limited   delta2_lo (< delta1)
+//   delta1 > delta2_lo + band                         -> Disagree  delta 0
+// The output never exceeds delta2_lo nor delta1; the zones are nested in delta (braking.hpp),
+// so it is verified by BOTH channels. "Limited" is channel 2's expected coarseness (cover
+// spheres stick out of capsules by <= 0.8 % of R, of polytopes by more); beyond the band the
+// difference is treated as a fault of one channel.
+#pragma once
+#include <cstdint>
+
+#include "firmware/channel2/cover.hpp"
+#include "firmware/channel2/fk_check.hpp"
+#include "safety/search/validated_search.hpp"
+
+namespace dz::fw {
+
+template <class S>
+struct Channel2Config {
+  S agree_band{S(0.25)};  // delta units, [0, 1]
+  S fk_tol{S(1e-4)};      // m, max-norm difference of frame origins
+};
+
+enum class C2Verdict : std::uint8_t { Confirmed = 0, Limited = 1, Disagree = 2, Fault = 3 };
+
+template <class S>
+struct C2Outcome {
+  C2Verdict verdict{C2Verdict::Fault};
+  Status status{Status::InvalidArgument};  // channel 2's own status (closed form or FK)
+  S delta_out{0};
+  S delta2_lo{0};
+  S delta2_hi{0};
+  S fk_error{0};  // m
+};
+
+// delta2 = closed_form_delta over the cover (product entry: strict parameter set only).
+template <class S, std::size_t N>
+inline ClosedFormResult<S> channel2_delta(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                                          const JointVector<S, N>& qd_n,
+                                          const SphereCover<S>& cover,
+                                          const SafetyParams<S>& params) {
+  ClosedFormObstacles<S> obs;
+  obs.spheres = cover.s;
+  obs.n_spheres = cover.n;
+  return closed_form_delta(chain, q, qd_n, obs, params);
+}
+
+// Pure decision of the table above, from channel 1's delta and channel 2's result.
+template <class S>
+inline C2Outcome<S> channel2_decide(S delta1, const ClosedFormResult<S>& c2, Status fk_status,
+                                    S fk_error, const Channel2Config<S>& cfg) {
+  C2Outcome<S> o;
+  o.status = c2.status;
+  o.delta2_lo = c2.delta;
+  o.delta2_hi = c2.delta_upper;
+  o.fk_error = fk_error;
+  if (c2.status != Status::Ok || !(delta1 >= S(0) && delta1 <= S(1)) ||
+      !(c2.delta >= S(0) && c2.delta <= S(1)) || !(cfg.agree_band >= S(0))) {
+    o.verdict = C2Verdict::Fault;
+    if (o.status == Status::Ok) o.status = Status::InternalMismatch;
+    return o;
+  }
+  if (fk_status != Status::Ok) {
+    o.verdict = C2Verdict::Disagree;
+    o.status = fk_status;
+    return o;
+  }
+  if (delta1 <= c2.delta) {
+    o.verdict = C2Verdict::Confirmed;
+    o.delta_out = delta1;
+  } else if (delta1 <= c2.delta + cfg.agree_band) {
+    o.verdict = C2Verdict::Limited;
+    o.delta_out = c2.delta;
+  } else {
+    o.verdict = C2Verdict::Disagree;
+  }
+  return o;
+}
+
+// Channel 2 complete: FK cross-check of `wire` (the wire model the executive computed with the
+// core at q), closed form over the cover, decision.
+template <class S, std::size_t N>
+inline C2Outcome<S> channel2_check(const DhChain<S, N>& chain, const JointVector<S, N>& q,
+                                   const JointVector<S, N>& qd_n, const WireModel<S, N>& wire,
+                                   const SphereCover<S>& cover, const SafetyParams<S>& params,
+                                   S delta1, const Channel2Config<S>& cfg) {
+  S fk_err = S(0);
+  const Status fk = fk_cross_check(chain, q.data(), wire, cfg.fk_tol, fk_err);
+  const ClosedFormResult<S> c2 = channel2_delta(chain, q, qd_n, cover, params);
+  return channel2_decide(delta1, c2, fk, fk_err, cfg);
+}
+
+}  // namespace dz::fw

@@ -1,0 +1,6 @@
+# Firmware (firmware/): channel 2, monitors, state machine, configuration, executive.
+dz_test_area(firmware)
+foreach(t test_channel2)
+  dz_add_test(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE dz_firmware)
+endforeach()
