@@ -17,3 +17,17 @@ template C2Outcome<double> channel2_check<double, kMaxJoints>(
     const SphereCover<double>&, const SafetyParams<double>&, double, const Channel2Config<double>&);
 
 }  // namespace dz::fw
+
+#include "firmware/executive/executive.hpp"
+
+namespace dz::fw {
+
+template FwOutputs<float> step<float>(FwState<float>&, const FwConfig<float>&,
+                                      const CycleInputs<float>&, Micros, Micros);
+template FwOutputs<double> step<double>(FwState<double>&, const FwConfig<double>&,
+                                        const CycleInputs<double>&, Micros, Micros);
+template FwConfig<float> default_config<float>();
+template FwConfig<double> default_config<double>();
+template proto::DiagnosticsPdu diagnostics<float>(const FwState<float>&, const FwConfig<float>&);
+
+}  // namespace dz::fw
