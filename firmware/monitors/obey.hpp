@@ -6,8 +6,9 @@
 //                 the robot may keep the previous command that long, braking.hpp)
 //   env_i(k)    = max(hold_i(k), env_i(k-1) - decel_i dt)  (then it decelerates at decel_i or
 //                 faster: qdd_max of eq. 14, or qd_max / T_b for the constant policy)
-// Violation: |qd_est,i| > env_i(k-1) + tol_i (the mean velocity over [t_{k-1}, t_k] is bounded
-// by the envelope at the start of the interval). trip after trip_cycles consecutive violations.
+// Violation: |qd_est,i| > max(env_i(k-1), env_i(k)) + tol_i (the mean velocity over
+// [t_{k-1}, t_k] is bounded by the envelope at the start of the interval, or by the command
+// sent at its start, which hold_i(k) includes). trip after trip_cycles consecutive violations.
 // A robot that keeps its speed v after delta drops trips after at most
 //   T_trip = T_r + tol / decel + (trip_cycles + 1) * period        (docs/firmware.md).
 #pragma once
@@ -72,10 +73,12 @@ struct ObeyMonitor {
       bool violated = false;
       for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxJoints
         qd_est[i] = (q[i] - q_prev[i]) / dt;
-        const S excess = std::fabs(qd_est[i]) - env[i] - cfg.tol[i];
+        // The command sent at the start of this interval is in hold (the ring holds it now).
+        const S env_new = std::fmax(hold[i], env[i] - cfg.decel[i] * dt);
+        const S excess = std::fabs(qd_est[i]) - std::fmax(env[i], env_new) - cfg.tol[i];
         if (!(excess <= S(0))) violated = true;  // NaN violates
         if (excess > worst_excess) worst_excess = excess;
-        env[i] = std::fmax(hold[i], env[i] - cfg.decel[i] * dt);
+        env[i] = env_new;
       }
       have_estimate = true;
       consecutive = violated ? consecutive + 1 : 0;
