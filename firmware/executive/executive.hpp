@@ -99,6 +99,8 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
     const SeqVerdict sv = fw.robot_seq.accept(in.robot.seq, cfg.max_robot_gap);
     if (sv == SeqVerdict::Gap || sv == SeqVerdict::NotIncreasing) raise(present, StopCause::SequenceGap);
     if (sv != SeqVerdict::NotIncreasing) {
+      // A frozen controller (timestamp not advancing) is not a live robot state.
+      if (!fw.have_robot || in.robot.robot_time_us > fw.robot.robot_time_us) fw.robot_fresh_us = now;
       fw.robot = in.robot;
       fw.have_robot = true;
       fw.robot_rx_us = now;
@@ -133,7 +135,9 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
     }
   }
   c.vision_lost = fw.vision_seq.lost;
-  if (!fw.have_robot || now - fw.robot_rx_us > cfg.robot_watchdog_us) raise(present, StopCause::RobotWatchdog);
+  if (!fw.have_robot || now - fw.robot_rx_us > cfg.robot_watchdog_us ||
+      now - fw.robot_fresh_us > cfg.robot_watchdog_us)
+    raise(present, StopCause::RobotWatchdog);
   if (!fw.have_vision || now - fw.vision_rx_us + fw.vision.latency_us > cfg.vision_max_age_us)
     raise(present, StopCause::VisionStale);
   if (fw.have_vision && fw.vision.status == SensorStatus::Blind) raise(present, StopCause::SensorBlind);

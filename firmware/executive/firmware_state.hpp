@@ -50,6 +50,7 @@ struct FwState {
   RobotStateIn<S> robot{};
   bool have_robot{false};
   Micros robot_rx_us{0};
+  Micros robot_fresh_us{0};   // when the controller's timestamp last advanced (freeze detection)
   HumanFrameIn<S> vision{};
   bool have_vision{false};
   Micros vision_rx_us{0};

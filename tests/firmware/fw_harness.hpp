@@ -32,12 +32,13 @@ struct Harness {
   double human_phase{0};
   // Fault switches.
   bool robot_silent{false}, vision_silent{false}, blind{false}, degraded{false};
-  bool ignore_delta{false}, freeze{false}, controller_fault{false};
+  bool ignore_delta{false}, freeze{false}, controller_fault{false}, robot_rejected{false};
+  Micros frozen_time{0};
   double human_min_x{-3.0}, human_max_x{-1.85}, human_speed{0.5};  // m, m, m/s
   double q_offset0{0};         // added to joint 0 (limit injection)
   Micros last_cycle_us{200};
   std::uint32_t robot_seq_skip{0};
-  bool bad_shape{false};
+  bool bad_shape{false}, plate{false};
   double min_delta{1}, sum_delta{0};
   std::uint64_t run_cycles{0};
 
@@ -71,6 +72,13 @@ struct Harness {
     cap(x, y, 1.55, x, y, 1.65, 0.11);                   // head
     cap(x, y - 0.1, 0.0, x, y - 0.1, 0.9, 0.08);         // legs
     cap(x, y + 0.1, 0.0, x, y + 0.1, 0.9, 0.08);
+    if (plate) {  // a thin plate far away: channel 2's bounding sphere of it is very coarse
+      HumanShape<S>& h = v.shapes[v.n_shapes++];
+      h.kind = HumanShapeKind::Polytope;
+      h.n_vertices = 8;
+      for (int i = 0; i < 8; ++i)
+        h.v[i] = Vec3<S>(S(-2.3 + ((i & 1) ? 0.01 : -0.01)), S((i & 2) ? 0.6 : -0.6), S((i & 4) ? 1.5 : 0.3));
+    }
     if (bad_shape) v.shapes[0].a = Vec3<S>(S(9.5), S(0), S(1));  // outside the core's domain
   }
 
@@ -89,10 +97,14 @@ struct Harness {
       const double applied = ignore_delta ? 1.0 : delta_rx;
       s += applied * dt;
     }
+
     path(s);
     in.robot = RobotStateIn<S>{};
     in.reset = ResetRequestIn{};
-    if (!robot_silent) {
+    if (robot_rejected) {
+      in.robot.rx = RxVerdict::Rejected;
+      in.robot.reject_reason = 5;  // CRC mismatch
+    } else if (!robot_silent) {
       in.robot.rx = RxVerdict::Accepted;
       in.robot.seq = robot_seq;
       robot_seq += 1 + robot_seq_skip;
@@ -104,7 +116,9 @@ struct Harness {
       }
       in.robot.delta_applied = S(delta_rx);
       in.robot.controller = controller_fault ? ControllerStatus::Fault : ControllerStatus::Ok;
-      in.robot.robot_time_us = now;
+      // Frozen controller: same q, same timestamp, the sequence still counts.
+      if (!freeze) frozen_time = now;
+      in.robot.robot_time_us = frozen_time;
     }
     // Vision at 30 Hz (every 33.3 ms): frames captured 20 ms before sending.
     in.vision.rx = RxVerdict::None;

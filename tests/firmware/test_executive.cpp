@@ -71,3 +71,210 @@ TEST(FwExecutive, CleanRunOf1e5CyclesHasZeroFalseTripsAndNoHeap) {
 
 }  // namespace
 }  // namespace dz::fw
+
+namespace dz::fw {
+namespace {
+
+// One fault: inject, expect the cause within max_react cycles (delta 0, stop request, the
+// category and diagnostic code of the cause), clear, expect RUN again within max_recover cycles.
+struct FaultCase {
+  const char* name;
+  void (*inject)(H&);
+  void (*clear)(H&);
+  StopCause cause;
+  int max_react;    // cycles from injection to the stop command
+  int max_recover;  // cycles from clearing to RUN
+};
+
+void expect_stop(const H& h, StopCause cause) {
+  EXPECT_EQ(h.out.state, SafetyState::ProtectiveStop);
+  EXPECT_EQ(h.out.cmd.delta, 0.0f);
+  EXPECT_TRUE(h.out.cmd.stop_request);
+  EXPECT_NE(h.out.causes & bit(cause), 0u);
+  EXPECT_EQ(static_cast<int>(more_severe(h.out.cmd.category, category_of(cause))),
+            static_cast<int>(h.out.cmd.category));  // at least the cause's category
+  EXPECT_EQ(static_cast<int>(h.fw.causes.category()), static_cast<int>(h.out.cmd.category));
+}
+
+class FwFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(FwFault, DetectedStoppedWithinReactionTimeAndRecovers) {
+  const FaultCase& fc = GetParam();
+  H h;
+  ASSERT_GT(h.start(), 0);
+  for (int k = 0; k < 50; ++k) h.cycle();
+  ASSERT_EQ(h.out.state, SafetyState::Run);
+  const std::uint32_t episodes = h.fw.counters.cause_episodes[static_cast<int>(fc.cause)];
+  fc.inject(h);
+  const int react = h.until([&] { return h.out.state != SafetyState::Run; }, 4000);
+  ASSERT_GT(react, 0) << fc.name << " not detected";
+  EXPECT_LE(react, fc.max_react) << fc.name;
+  expect_stop(h, fc.cause);
+  EXPECT_EQ(h.fw.counters.cause_episodes[static_cast<int>(fc.cause)], episodes + 1);
+  // The diagnostic code names one active cause (the first in the cause order).
+  bool code_ok = false;
+  for (std::size_t k = 0; k < kStopCauseCount; ++k)
+    if ((h.out.causes & (1u << k)) && h.out.cmd.diag_code == diag_code_of(static_cast<StopCause>(k))) code_ok = true;
+  EXPECT_TRUE(code_ok) << std::hex << h.out.cmd.diag_code;
+  for (int k = 0; k < 20; ++k) {  // stays stopped while the fault persists
+    h.cycle();
+    EXPECT_EQ(h.out.cmd.delta, 0.0f);
+    EXPECT_NE(h.out.state, SafetyState::Run);
+  }
+  fc.clear(h);
+  const int rec = h.until([&] { return h.out.state == SafetyState::Run; }, 4000);
+  ASSERT_GT(rec, 0) << fc.name << " did not recover";
+  EXPECT_LE(rec, fc.max_recover) << fc.name;
+  std::printf("%-18s reaction %3d cycles (%5.1f ms), recovery %4d cycles, category %d, code 0x%04x\n",
+              fc.name, react, 2.0 * react, rec, static_cast<int>(category_of(fc.cause)),
+              diag_code_of(fc.cause));
+}
+
+// Reaction bounds (cycles of 2 ms, docs/firmware.md "Reaction time"): vision stale = max age
+// (100 ms) - latency (20 ms) + 1 frame; blind = one frame (33.3 ms); robot watchdog 6 ms + 1.
+const FaultCase kFaults[] = {
+    {"vision_stale", [](H& h) { h.vision_silent = true; }, [](H& h) { h.vision_silent = false; },
+     StopCause::VisionStale, (100 - 20) / 2 + 2, (500 + 34) / 2 + 3},
+    {"vision_blind", [](H& h) { h.blind = true; }, [](H& h) { h.blind = false; },
+     StopCause::SensorBlind, 34 / 2 + 2, (500 + 34) / 2 + 3},
+    {"robot_silent", [](H& h) { h.robot_silent = true; }, [](H& h) { h.robot_silent = false; },
+     StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
+    {"robot_rejected", [](H& h) { h.robot_rejected = true; }, [](H& h) { h.robot_rejected = false; },
+     StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
+    {"robot_freezes", [](H& h) { h.freeze = true; }, [](H& h) { h.freeze = false; },
+     StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
+    {"controller_fault", [](H& h) { h.controller_fault = true; }, [](H& h) { h.controller_fault = false; },
+     StopCause::ControllerFault, 2, 1000 / 2 + 3},
+    {"joint_limits", [](H& h) { h.q_offset0 = 7.0; }, [](H& h) { h.q_offset0 = 0.0; },
+     StopCause::JointLimits, 2, 1000 / 2 + 5},
+    {"sequence_gap", [](H& h) { h.robot_seq_skip = 10; }, [](H&) {},
+     StopCause::SequenceGap, 2, 500 / 2 + 3},
+    {"core_error", [](H& h) { h.bad_shape = true; }, [](H& h) { h.bad_shape = false; },
+     StopCause::CoreError, 34 / 2 + 2, (1000 + 34) / 2 + 3},
+    {"channels_disagree", [](H& h) { h.plate = true; }, [](H& h) { h.plate = false; },
+     StopCause::ChannelsDisagree, 34 / 2 + 2, (1000 + 34) / 2 + 3},
+    {"human_in_zone", [](H& h) { h.human_max_x = -1.0; h.human_speed = 1.0; },
+     [](H& h) { h.human_max_x = -2.2; h.human_min_x = -3.0; h.human_phase = 0; },
+     StopCause::HumanInZone, 4000, (500 + 34) / 2 + 400},
+};
+INSTANTIATE_TEST_SUITE_P(Inject, FwFault, ::testing::ValuesIn(kFaults),
+                         [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
+
+TEST(FwExecutiveFault, RobotIgnoringTheStopTripsThenEscalatesToALatchedFault) {
+  H h;
+  ASSERT_GT(h.start(), 0);
+  for (int k = 0; k < 50; ++k) h.cycle();
+  h.blind = true;         // a protective stop: delta 0 ...
+  h.ignore_delta = true;  // ... that the robot ignores
+  const int stop = h.until([&] { return h.out.state == SafetyState::ProtectiveStop; }, 100);
+  ASSERT_GT(stop, 0);
+  const int trip = h.until([&] { return (h.out.causes & bit(StopCause::RobotDisobeys)) != 0; }, 100);
+  ASSERT_GT(trip, 0);
+  // T_trip = T_r + tol / decel + (trip_cycles + 1) period (docs/firmware.md), decel = qd_max / T_b.
+  const double decel = double(h.cfg.chain.qd_max[0] / h.cfg.safety.braking.Tb);
+  const double t_trip = double(h.cfg.safety.braking.Tr) + double(h.cfg.obey_tol[0]) / decel +
+                        (h.cfg.obey_trip_cycles + 2) * 0.002;
+  EXPECT_LE(2.0 * trip, 1e3 * t_trip + 2.0);
+  EXPECT_EQ(h.out.cmd.category, StopCategory::Cat0);  // the most severe active cause
+  EXPECT_EQ(h.out.cmd.delta, 0.0f);
+  // Still moving after stop_escalation_us: FAULT, latched.
+  const int esc = h.until([&] { return h.out.state == SafetyState::Fault; }, 2000);
+  ASSERT_GT(esc, 0);
+  EXPECT_EQ(h.out.fault, FaultCause::StopNotHonoured);
+  EXPECT_EQ(h.out.cmd.category, StopCategory::Cat0);
+  EXPECT_EQ(h.out.cmd.diag_code, diag_code_of(FaultCause::StopNotHonoured));
+  std::printf("robot ignores delta: trip after %d cycles (%.1f ms, bound %.1f ms), FAULT after %d more\n",
+              trip, 2.0 * trip, 1e3 * t_trip, esc);
+  h.blind = false;
+  h.ignore_delta = false;
+  for (int k = 0; k < 600; ++k) {  // latched: the cause is gone, the state is not
+    h.cycle();
+    ASSERT_EQ(h.out.state, SafetyState::Fault);
+  }
+}
+
+TEST(FwExecutiveFault, OverrunIsALatchedFaultAndOnlyTheAuthenticatedResetLeavesIt) {
+  H h;
+  ASSERT_GT(h.start(), 0);
+  h.last_cycle_us = h.cfg.cycle_budget_us + 1;
+  h.cycle();
+  EXPECT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_EQ(h.out.fault, FaultCause::CycleOverrun);
+  EXPECT_EQ(h.out.cmd.delta, 0.0f);
+  EXPECT_EQ(h.out.cmd.category, StopCategory::Cat0);
+  h.last_cycle_us = 200;
+  const std::uint32_t nonce = h.out.nonce;
+  // Wrong token, stale nonce, other configuration: refused, and the nonce changes every time.
+  const std::uint32_t bad[3][2] = {{nonce, reset_token(h.cfg.crc, nonce) ^ 1u},
+                                   {nonce + 1, reset_token(h.cfg.crc, nonce + 1)},
+                                   {nonce, reset_token(h.cfg.crc ^ 0x10u, nonce)}};
+  std::uint32_t cur = nonce;
+  for (const auto& b : bad) {
+    h.in.reset = {true, b[0] == nonce ? cur : b[0], b[0] == nonce ? (b[1] == (reset_token(h.cfg.crc, nonce) ^ 1u) ? reset_token(h.cfg.crc, cur) ^ 1u : reset_token(h.cfg.crc ^ 0x10u, cur)) : b[1]};
+    h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+    EXPECT_EQ(h.out.state, SafetyState::Fault);
+    EXPECT_NE(h.out.nonce, cur);
+    cur = h.out.nonce;
+  }
+  EXPECT_EQ(h.fw.counters.resets_refused, 3u);
+  // A replay of an old valid token is refused too.
+  const std::uint32_t old = cur;
+  h.in.reset = {true, old, reset_token(h.cfg.crc, old)};
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Selftest);
+  EXPECT_EQ(h.fw.counters.resets_accepted, 1u);
+  h.in.reset = ResetRequestIn{};
+  ASSERT_GT(h.start(), 0);  // SELFTEST -> WAIT_INPUTS -> RUN again
+}
+
+TEST(FwExecutiveFault, RuntimeConfigCorruptionAndTimeGoingBackwardsAreFaults) {
+  {
+    H h;
+    ASSERT_GT(h.start(), 0);
+    h.cfg.hold_us[0] += 1;  // a flipped bit in the table, not re-sealed
+    h.cycle();
+    EXPECT_EQ(h.out.state, SafetyState::Fault);
+    EXPECT_EQ(h.out.fault, FaultCause::RuntimeConfigCrc);
+  }
+  {
+    H h;
+    ASSERT_GT(h.start(), 0);
+    h.now -= 10000;
+    h.cycle();
+    EXPECT_EQ(h.out.state, SafetyState::Fault);
+    EXPECT_EQ(h.out.fault, FaultCause::TimeWentBackwards);
+  }
+  {
+    H h;
+    h.cfg.crc ^= 1u;  // SELFTEST refuses a table whose CRC does not match
+    h.cycle();
+    h.cycle();
+    EXPECT_EQ(h.out.state, SafetyState::Fault);
+    EXPECT_EQ(h.out.fault, FaultCause::SelftestConfigCrc);
+  }
+}
+
+TEST(FwExecutiveFault, RejectsAreCountedPerReasonAndDegradedVisionEnlargesTheMargin) {
+  H h;
+  ASSERT_GT(h.start(), 0);
+  h.robot_rejected = true;
+  h.cycle();
+  h.cycle();
+  EXPECT_EQ(h.fw.counters.robot_rejects[5], 2u);
+  h.robot_rejected = false;
+  H g;
+  ASSERT_GT(g.start(), 0);
+  for (int k = 0; k < 40; ++k) g.cycle();
+  const float m_ok = g.fw.margin;
+  g.degraded = true;
+  for (int k = 0; k < 17; ++k) g.cycle();  // a Degraded frame arrives within 33.3 ms
+  EXPECT_EQ(g.fw.vision.status, SensorStatus::Degraded);
+  EXPECT_GE(g.fw.margin, m_ok + g.cfg.vision_margin.degraded_extra - 0.07f);  // frame age differs
+  const proto::DiagnosticsPdu d = diagnostics(g.fw, g.cfg);
+  EXPECT_EQ(d.safety_state, proto::SafetyState::Degraded);
+  EXPECT_EQ(d.cycles, g.fw.counters.cycles);
+  EXPECT_GT(d.cycle_time_typical_ns, 0u);
+}
+
+}  // namespace
+}  // namespace dz::fw
