@@ -3,6 +3,7 @@
 // capsules walking towards and away from the robot, a vision unit at 30 Hz with 20 ms latency,
 // simulated time. Fault injection through the switches below. No heap in step() or here.
 #pragma once
+#include <chrono>
 #include <cmath>
 
 #include "firmware/executive/executive.hpp"
@@ -41,6 +42,9 @@ struct Harness {
   bool bad_shape{false}, plate{false};
   double min_delta{1}, sum_delta{0};
   std::uint64_t run_cycles{0};
+  // Host wall-clock time of step() alone (printed, never asserted: no timed tests).
+  double step_worst_us{0}, step_sum_us{0};
+  std::uint64_t step_count{0};
 
   Harness() { fw = FwState<S>{}; in = CycleInputs<S>{}; }
 
@@ -129,7 +133,12 @@ struct Harness {
       in.vision.status = blind ? SensorStatus::Blind : degraded ? SensorStatus::Degraded : SensorStatus::Ok;
       fill_human(t - 0.02);
     }
+    const auto t0 = std::chrono::steady_clock::now();
     out = step(fw, cfg, in, now, last_cycle_us);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    step_worst_us = std::fmax(step_worst_us, us);
+    step_sum_us += us;
+    ++step_count;
     delta_rx = double(out.cmd.delta);
     if (out.state == SafetyState::Run) {
       ++run_cycles;

@@ -63,10 +63,10 @@ TEST(FwExecutive, CleanRunOf1e5CyclesHasZeroFalseTripsAndNoHeap) {
   }
   const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() / kCycles;
   std::printf("clean run: %d cycles, delta min %.3f mean %.3f, channel 2 confirmed %u limited %u, "
-              "host step %.1f us/cycle (incl. the harness), allocations %zu\n",
+              "loop %.1f us/cycle, step() mean %.1f us worst %.1f us (host wall clock), allocations %zu\n",
               kCycles, h.min_delta, h.sum_delta / double(h.run_cycles),
               c.c2_verdicts[0] - before.c2_verdicts[0], c.c2_verdicts[1] - before.c2_verdicts[1],
-              us, allocs);
+              us, h.step_sum_us / double(h.step_count), h.step_worst_us, allocs);
 }
 
 }  // namespace
@@ -203,23 +203,27 @@ TEST(FwExecutiveFault, OverrunIsALatchedFaultAndOnlyTheAuthenticatedResetLeavesI
   EXPECT_EQ(h.out.cmd.delta, 0.0f);
   EXPECT_EQ(h.out.cmd.category, StopCategory::Cat0);
   h.last_cycle_us = 200;
-  const std::uint32_t nonce = h.out.nonce;
-  // Wrong token, stale nonce, other configuration: refused, and the nonce changes every time.
-  const std::uint32_t bad[3][2] = {{nonce, reset_token(h.cfg.crc, nonce) ^ 1u},
-                                   {nonce + 1, reset_token(h.cfg.crc, nonce + 1)},
-                                   {nonce, reset_token(h.cfg.crc ^ 0x10u, nonce)}};
-  std::uint32_t cur = nonce;
-  for (const auto& b : bad) {
-    h.in.reset = {true, b[0] == nonce ? cur : b[0], b[0] == nonce ? (b[1] == (reset_token(h.cfg.crc, nonce) ^ 1u) ? reset_token(h.cfg.crc, cur) ^ 1u : reset_token(h.cfg.crc ^ 0x10u, cur)) : b[1]};
+  // Refused: a corrupted token, a stale nonce, a token for another configuration. The nonce
+  // changes after every attempt.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::uint32_t cur = h.out.nonce;
+    ResetRequestIn r{true, cur, reset_token(h.cfg.crc, cur)};
+    if (attempt == 0) r.token ^= 1u;
+    if (attempt == 1) { r.nonce = cur + 1; r.token = reset_token(h.cfg.crc, cur + 1); }
+    if (attempt == 2) r.token = reset_token(h.cfg.crc ^ 0x10u, cur);
+    h.in.reset = r;
     h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
-    EXPECT_EQ(h.out.state, SafetyState::Fault);
+    EXPECT_EQ(h.out.state, SafetyState::Fault) << "attempt " << attempt;
     EXPECT_NE(h.out.nonce, cur);
-    cur = h.out.nonce;
   }
   EXPECT_EQ(h.fw.counters.resets_refused, 3u);
-  // A replay of an old valid token is refused too.
-  const std::uint32_t old = cur;
-  h.in.reset = {true, old, reset_token(h.cfg.crc, old)};
+  // A request for any nonce but the current one (a replay) is refused; the current one is accepted.
+  const std::uint32_t cur = h.out.nonce;
+  h.in.reset = {true, cur - 1, reset_token(h.cfg.crc, cur - 1)};
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_EQ(h.fw.counters.resets_refused, 4u);
+  h.in.reset = {true, h.out.nonce, reset_token(h.cfg.crc, h.out.nonce)};
   h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
   EXPECT_EQ(h.out.state, SafetyState::Selftest);
   EXPECT_EQ(h.fw.counters.resets_accepted, 1u);
