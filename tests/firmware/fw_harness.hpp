@@ -40,6 +40,7 @@ struct Harness {
   Micros last_cycle_us{200};
   std::uint32_t robot_seq_skip{0};
   bool bad_shape{false}, plate{false};
+  bool reverse{false};  // the robot runs its path backwards while reporting the forward q̇ₙ
   double min_delta{1}, sum_delta{0};
   std::uint64_t run_cycles{0};
   // Host wall-clock time of step() alone (printed, never asserted: no timed tests).
@@ -99,7 +100,7 @@ struct Harness {
     // Robot.
     if (!freeze) {
       const double applied = ignore_delta ? 1.0 : delta_rx;
-      s += applied * dt;
+      s += (reverse ? -applied : applied) * dt;
     }
 
     path(s);

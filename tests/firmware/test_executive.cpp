@@ -106,7 +106,7 @@ TEST_P(FwFault, DetectedStoppedWithinReactionTimeAndRecovers) {
   ASSERT_EQ(h.out.state, SafetyState::Run);
   const std::uint32_t episodes = h.fw.counters.cause_episodes[static_cast<int>(fc.cause)];
   fc.inject(h);
-  const int react = h.until([&] { return h.out.state != SafetyState::Run; }, 4000);
+  const int react = h.until([&] { return h.out.state != SafetyState::Run; }, fc.max_react + 10);
   ASSERT_GT(react, 0) << fc.name << " not detected";
   EXPECT_LE(react, fc.max_react) << fc.name;
   expect_stop(h, fc.cause);
@@ -153,6 +153,12 @@ const FaultCase kFaults[] = {
      StopCause::CoreError, 34 / 2 + 2, (1000 + 34) / 2 + 3},
     {"channels_disagree", [](H& h) { h.plate = true; }, [](H& h) { h.plate = false; },
      StopCause::ChannelsDisagree, 34 / 2 + 2, (1000 + 34) / 2 + 3},
+    // The robot runs its path backwards while reporting the forward q̇ₙ (|q̇| obeys, the
+    // direction does not): only the zone at the ACTUAL velocity sees it. Detected when the
+    // reversed motion first heads into the human (scenario time, not a reaction bound).
+    {"actual_zone", [](H& h) { h.reverse = true; h.human_max_x = -1.8; },
+     [](H& h) { h.reverse = false; h.human_max_x = -2.2; h.human_phase = 0; },
+     StopCause::ActualZone, 16000, 1000 / 2 + 400},
     {"human_in_zone", [](H& h) { h.human_max_x = -1.0; h.human_speed = 1.0; },
      [](H& h) { h.human_max_x = -2.2; h.human_min_x = -3.0; h.human_phase = 0; },
      StopCause::HumanInZone, 4000, (500 + 34) / 2 + 400},
