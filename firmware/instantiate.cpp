@@ -10,11 +10,13 @@ template Status build_cover<double>(const HumanShape<double>*, std::size_t, doub
 template C2Outcome<float> channel2_check<float, kMaxJoints>(
     const DhChain<float, kMaxJoints>&, const JointVector<float, kMaxJoints>&,
     const JointVector<float, kMaxJoints>&, const WireModel<float, kMaxJoints>&,
-    const SphereCover<float>&, const SafetyParams<float>&, float, const Channel2Config<float>&);
+    const SphereCover<float>&, const SafetyParams<float>&, float, const Channel2Config<float>&,
+    SphereCover<float>&);
 template C2Outcome<double> channel2_check<double, kMaxJoints>(
     const DhChain<double, kMaxJoints>&, const JointVector<double, kMaxJoints>&,
     const JointVector<double, kMaxJoints>&, const WireModel<double, kMaxJoints>&,
-    const SphereCover<double>&, const SafetyParams<double>&, double, const Channel2Config<double>&);
+    const SphereCover<double>&, const SafetyParams<double>&, double, const Channel2Config<double>&,
+    SphereCover<double>&);
 
 }  // namespace dz::fw
 

@@ -21,6 +21,7 @@
 
 #include "firmware/channel2/cover.hpp"
 #include "firmware/channel2/fk_check.hpp"
+#include "firmware/channel2/prune.hpp"
 #include "safety/search/validated_search.hpp"
 
 namespace dz::fw {
@@ -87,16 +88,34 @@ inline C2Outcome<S> channel2_decide(S delta1, const ClosedFormResult<S>& c2, Sta
   return o;
 }
 
+// channel2_delta over the spheres of `cover` that can reach a zone (prune.hpp); `scratch` holds
+// them. `wire` is the wire model at (q, qd_n). Same result as the unpruned call.
+template <class S, std::size_t N>
+inline ClosedFormResult<S> channel2_delta_pruned(const DhChain<S, N>& chain,
+                                                 const JointVector<S, N>& q,
+                                                 const JointVector<S, N>& qd_n,
+                                                 const WireModel<S, N>& wire,
+                                                 const SphereCover<S>& cover,
+                                                 const SafetyParams<S>& params,
+                                                 SphereCover<S>& scratch) {
+  BrakingLaw<S> law;
+  const Status ls = make_braking_law(params.braking(), qd_n.data(), chain.n_joints, law);
+  if (ls != Status::Ok) return channel2_delta(chain, q, qd_n, cover, params);  // answers the error
+  prune_cover(cover, wire, chain, law.Tb(S(1)), scratch);
+  return channel2_delta(chain, q, qd_n, scratch, params);
+}
+
 // Channel 2 complete: FK cross-check of `wire` (the wire model the executive computed with the
-// core at q), closed form over the cover, decision.
+// core at q, qd_n), closed form over the pruned cover, decision.
 template <class S, std::size_t N>
 inline C2Outcome<S> channel2_check(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                                    const JointVector<S, N>& qd_n, const WireModel<S, N>& wire,
                                    const SphereCover<S>& cover, const SafetyParams<S>& params,
-                                   S delta1, const Channel2Config<S>& cfg) {
+                                   S delta1, const Channel2Config<S>& cfg,
+                                   SphereCover<S>& scratch) {
   S fk_err = S(0);
   const Status fk = fk_cross_check(chain, q.data(), wire, cfg.fk_tol, fk_err);
-  const ClosedFormResult<S> c2 = channel2_delta(chain, q, qd_n, cover, params);
+  const ClosedFormResult<S> c2 = channel2_delta_pruned(chain, q, qd_n, wire, cover, params, scratch);
   return channel2_decide(delta1, c2, fk, fk_err, cfg);
 }
 

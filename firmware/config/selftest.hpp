@@ -80,7 +80,7 @@ inline SelftestResult run_known_answer_tests() {
   if (make_safety_params(kat::spec<S>(), params) != Status::Ok) return SelftestResult::KatDelta;
   static ObstacleSet<S> set;  // static storage (60 kB in float), SELFTEST only
   set.clear();
-  const Vec3<S> c(S(kat::kSphere[0]), S(kat::kSphere[1]), S(kat::kSphere[2]));
+  const Vec3<S> c = Vec3<S>(S(kat::kSphere[0]), S(kat::kSphere[1]), S(kat::kSphere[2]));
   if (set.add_sphere(c, S(kat::kSphere[3])) != Status::Ok) return SelftestResult::KatDelta;
   SearchConfig<S> sc;
   sc.tolerance = S(kat::kSearchTol);

@@ -188,7 +188,8 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
     return present;
   }
   // Channel 2.
-  fw.c2 = channel2_check(cfg.chain, q, qd, wire, fw.cover, fw.params, d1.delta, cfg.channel2);
+  fw.c2 = channel2_check(cfg.chain, q, qd, wire, fw.cover, fw.params, d1.delta, cfg.channel2,
+                         fw.cover_pruned);
   ++fw.counters.c2_verdicts[static_cast<std::uint8_t>(fw.c2.verdict) & 3u];
   if (fw.c2.verdict == C2Verdict::Fault) raise(present, StopCause::CoreError);
   if (fw.c2.verdict == C2Verdict::Disagree) raise(present, StopCause::ChannelsDisagree);
@@ -202,8 +203,11 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
     const S lag = cfg.safety.braking.Tr + S(2) * cfg.safety.control_period;
     const S reduced = std::fmax(S(0), fw.margin - MarginConstants<S>::kArmSpeed * lag);
     bool clear = build_cover(fw.vision.shapes, fw.vision.n_shapes, reduced, fw.cover_actual) == Status::Ok;
+    WireModel<S, kMaxJoints> wa;
+    clear = clear && wire_model(cfg.chain, q, qa, wa) == Status::Ok;
     if (clear) {
-      const ClosedFormResult<S> ca = channel2_delta(cfg.chain, q, qa, fw.cover_actual, fw.params);
+      const ClosedFormResult<S> ca = channel2_delta_pruned(cfg.chain, q, qa, wa, fw.cover_actual,
+                                                           fw.params, fw.cover_pruned);
       clear = ca.status == Status::Ok && ca.delta >= S(1);
     }
     if (!clear) {

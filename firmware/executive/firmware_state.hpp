@@ -65,6 +65,7 @@ struct FwState {
   ObstacleSet<S> set{};
   SphereCover<S> cover{};
   SphereCover<S> cover_actual{};
+  SphereCover<S> cover_pruned{};  // channel 2's scratch (prune.hpp)
   S margin{0};
   S delta1{0};
   C2Outcome<S> c2{};

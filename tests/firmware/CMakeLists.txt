@@ -4,14 +4,14 @@ foreach(t test_channel2 test_state_machine test_monitors test_config_selftest)
   dz_add_test(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE dz_firmware)
 endforeach()
-# The closed in-process loop: fault injection (test_executive, 18.5 s at load 9) and the
-# 1e5-cycle clean run with the counting allocator (test_executive_clean, 48-60 s at load 9,
+# The closed in-process loop: fault injection (test_executive, 0.8 s Release at load 8) and the
+# 1e5-cycle clean run with the counting allocator (test_executive_clean, 2.9 s Release at load 8,
 # 2e4 cycles under the sanitizers), one binary.
-dz_add_test(test_executive test_executive.cpp ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp TIMEOUT 90)
+dz_add_test(test_executive test_executive.cpp ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp TIMEOUT 30)
 target_link_libraries(test_executive PRIVATE dz_firmware)
 target_include_directories(test_executive PRIVATE ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_executive PROPERTIES ENVIRONMENT "GTEST_FILTER=-*Clean*")
 add_test(NAME test_executive_clean COMMAND bash ${PROJECT_SOURCE_DIR}/tests/core/ctest_gtest.sh
                                    $<TARGET_FILE:test_executive> --gtest_filter=*Clean*)
 set_tests_properties(test_executive_clean PROPERTIES SKIP_RETURN_CODE ${DZ_TEST_SKIP_CODE})
-dz_set_test(test_executive_clean TIMEOUT 240)
+dz_set_test(test_executive_clean TIMEOUT 60)

@@ -103,7 +103,7 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
   ASSERT_TRUE(params.valid());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-1, 1), M(0.0, 0.6);
-  int confirmed = 0, limited = 0, disagree = 0, positive = 0;
+  int confirmed = 0, limited = 0, disagree = 0, positive = 0, pruned = 0;
   static ObstacleSet<S> set;
   for (int trial = 0; trial < 300; ++trial) {
     JointVector<S, kMaxJoints> q = JointVector<S, kMaxJoints>::Zero(), qd = q;
@@ -129,7 +129,13 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
     sc.compute_separation = false;
     const DeltaResult<S> d1 = delta_search(chain, q, qd, set, params, sc);
     ASSERT_EQ(d1.status, Status::Ok);
-    const C2Outcome<S> o = channel2_check(chain, q, qd, w, cover, params, d1.delta, Channel2Config<S>{});
+    static SphereCover<S> scratch;
+    const C2Outcome<S> o = channel2_check(chain, q, qd, w, cover, params, d1.delta, Channel2Config<S>{}, scratch);
+    // Pruning never changes channel 2's value: the unpruned closed form gives the same delta.
+    const ClosedFormResult<S> full = channel2_delta(chain, q, qd, cover, params);
+    ASSERT_EQ(full.status, Status::Ok);
+    EXPECT_EQ(o.delta2_lo, full.delta) << "trial " << trial;
+    pruned += scratch.n < cover.n;
     ASSERT_NE(o.verdict, C2Verdict::Fault);
     confirmed += o.verdict == C2Verdict::Confirmed;
     limited += o.verdict == C2Verdict::Limited;
@@ -146,8 +152,9 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
           << "trial " << trial;
     }
   }
-  std::printf("channel 2 verdicts over 300 scenes: confirmed %d, limited %d, disagree %d; delta2 > 0 in %d\n",
-              confirmed, limited, disagree, positive);
+  std::printf("channel 2 verdicts over 300 scenes: confirmed %d, limited %d, disagree %d; delta2 > 0 in %d; "
+              "spheres pruned in %d\n", confirmed, limited, disagree, positive, pruned);
+  EXPECT_GT(pruned, 30);  // the pruning is exercised
   EXPECT_GT(positive, 100);  // the oracle is exercised on moving, unblocked scenes
   EXPECT_GT(confirmed + limited, 200);
 }
