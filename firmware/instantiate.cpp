@@ -21,6 +21,7 @@ template C2Outcome<double> channel2_check<double, kMaxJoints>(
 }  // namespace dz::fw
 
 #include "firmware/executive/executive.hpp"
+#include "firmware/io/wire_adapter.hpp"
 
 namespace dz::fw {
 
@@ -31,5 +32,15 @@ template FwOutputs<double> step<double>(FwState<double>&, const FwConfig<double>
 template FwConfig<float> default_config<float>();
 template FwConfig<double> default_config<double>();
 template proto::DiagnosticsPdu diagnostics<float>(const FwState<float>&, const FwConfig<float>&);
+
+}  // namespace dz::fw
+
+namespace dz::fw {
+
+template proto::Reject robot_from_wire<float>(const proto::RobotStatePdu&, std::uint32_t, Micros,
+                                              RobotStateIn<float>&);
+template proto::Reject vision_from_wire<float>(const proto::HumanFramePdu&, std::uint32_t,
+                                               HumanFrameIn<float>&);
+template proto::SpeedCommandPdu command_to_wire<float>(const SpeedCommandOut<float>&);
 
 }  // namespace dz::fw

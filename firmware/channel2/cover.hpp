@@ -3,8 +3,9 @@
 // n centres c_j evenly spaced on a-b (spacing h), each of radius sqrt(R^2 + (h/2)^2). Covering:
 // a point x within R of the segment has a closest segment point p with (x - p) orthogonal to the
 // axis (or p an end, itself a centre) and a centre within h/2 of p along the axis, so
-// |x - c_j|^2 = |x - p|^2 + |p - c_j|^2 <= R^2 + h^2/4 (Pythagoras). Polytope: centroid c and
-// radius max_i |v_i - c| + margin (every point of the hull is a convex combination of the v_i).
+// |x - c_j|^2 = |x - p|^2 + |p - c_j|^2 <= R^2 + h^2/4 (Pythagoras). Polytope (inflated by its
+// own r on the wire): centroid c, radius max_i |v_i - c| + r + margin (every point of the hull
+// is a convex combination of the v_i).
 // Every radius is rounded OUT by a relative slack. Built from the decoded shapes, not from the
 // core's ObstacleSet, so a fault in the set's storage or inflation is not shared.
 #pragma once
@@ -97,7 +98,7 @@ inline Status build_cover(const HumanShape<S>* shapes, std::size_t n, S margin,
         c /= S(nv);
         S r = S(0);
         for (std::size_t i = 0; i < nv; ++i) r = std::fmax(r, (h.v[i] - c).norm());  // bound: idem
-        out.s[out.n++] = Sphere<S>{c, cover_detail::round_out(r + margin)};
+        out.s[out.n++] = Sphere<S>{c, cover_detail::round_out(r + h.r + margin)};
         break;
       }
       default:

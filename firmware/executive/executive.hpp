@@ -67,7 +67,7 @@ inline Status fill_obstacles(ObstacleSet<S>& set, const HumanFrameIn<S>& v, S ma
     switch (h.kind) {
       case HumanShapeKind::Sphere: st = set.add_sphere(h.a, h.r, margin, int(k)); break;
       case HumanShapeKind::Capsule: st = set.add_capsule(h.a, h.b, h.r, margin, int(k)); break;
-      case HumanShapeKind::Polytope: st = set.add_convex(h.v, h.n_vertices, margin, int(k)); break;
+      case HumanShapeKind::Polytope: st = set.add_convex(h.v, h.n_vertices, margin + h.r, int(k)); break;
     }
     if (st != Status::Ok) return st;
   }

@@ -26,7 +26,7 @@ enum class SensorStatus : std::uint8_t { Ok = 0, Degraded = 1, Blind = 2 };
 
 // One shape of the human in the robot base frame (m), NOT inflated: the firmware adds the
 // human-motion margin. Sphere: centre a, radius r. Capsule: segment a-b, radius r.
-// Polytope: convex hull of v[0..n_vertices), r unused (0).
+// Polytope: convex hull of v[0..n_vertices) inflated by r (docs/protocol.md: its inflation, may be 0).
 template <class S>
 struct HumanShape {
   HumanShapeKind kind{HumanShapeKind::Sphere};

@@ -63,7 +63,7 @@ double shape_dist(const HumanShape<S>& h, const Vec3<double>& p) {
         lo = lo.cwiseMin(h.v[i].template cast<double>());
         hi = hi.cwiseMax(h.v[i].template cast<double>());
       }
-      return box_dist(lo, hi, p);
+      return box_dist(lo, hi, p) - double(h.r);
     }
   }
   return -1;
@@ -88,7 +88,11 @@ HumanShape<S> random_shape(std::mt19937& rng, const Vec3<double>& near, double s
   std::uniform_int_distribution<int> K(0, 2);
   const Vec3<double> c = near + spread * Vec3<double>(U(rng), U(rng), U(rng));
   const int kind = K(rng);
-  if (kind == 2) return make_box<S>(c, Vec3<double>(R(rng), R(rng), R(rng)));
+  if (kind == 2) {
+    HumanShape<S> b = make_box<S>(c, Vec3<double>(R(rng), R(rng), R(rng)));
+    b.r = S(0.3 * (R(rng) - 0.03));  // the polytope's own inflation (0 .. 0.036 m)
+    return b;
+  }
   HumanShape<S> h;
   h.kind = kind == 0 ? HumanShapeKind::Sphere : HumanShapeKind::Capsule;
   h.a = c.template cast<S>();

@@ -28,7 +28,7 @@ Vec3<double> point_in_inflated(std::mt19937& rng, const HumanShape<S>& h, double
     p = h.a.template cast<double>() + U(rng) * (h.b - h.a).template cast<double>();
   }
   Vec3<double> d(N(rng), N(rng), N(rng));
-  const double reach = (h.kind == HumanShapeKind::Polytope ? 0.0 : double(h.r)) + margin;
+  const double reach = double(h.r) + margin;
   // On the boundary half of the time (the worst case), inside otherwise.
   const double len = (U(rng) < 0.5 ? 1.0 : U(rng)) * reach;
   if (d.norm() > 0) p += len * d.normalized();
@@ -122,7 +122,7 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
     // Channel 1 on the same inflated shapes.
     set.clear();
     for (const auto& h : shapes) {
-      if (h.kind == HumanShapeKind::Polytope) ASSERT_EQ(set.add_convex(h.v, h.n_vertices, S(margin)), Status::Ok);
+      if (h.kind == HumanShapeKind::Polytope) ASSERT_EQ(set.add_convex(h.v, h.n_vertices, S(margin) + h.r), Status::Ok);
       else ASSERT_EQ(set.add_capsule(h.a, h.b, h.r, S(margin)), Status::Ok);
     }
     SearchConfig<S> sc;
