@@ -1,7 +1,11 @@
 # Host-side tools. Only sim/ and hal/host/ may include nlohmann/json, <fstream>, <thread>.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB DZ_SIM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
-add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES})
+# Closed-loop simulator models (docs/simulator.md).
+file(GLOB DZ_SIM_LOOP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plant/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/human/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/perception/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/referee/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/loop/*.cpp)
+add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES} ${DZ_SIM_LOOP_SOURCES})
 target_include_directories(dz_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dz_sim PUBLIC dz_safety nlohmann_json::nlohmann_json PkgConfig::CCD)
 target_compile_options(dz_sim PRIVATE ${DZ_WARNINGS})
