@@ -3,3 +3,7 @@ dz_test_area(simloop)
 
 dz_add_test(test_simloop_plant test_plant.cpp)
 target_link_libraries(test_simloop_plant PRIVATE dz_sim)
+
+dz_add_test(test_simloop_human test_human.cpp)
+target_link_libraries(test_simloop_human PRIVATE dz_sim)
+target_compile_definitions(test_simloop_human PRIVATE DZ_MOCAP_DIR="${PROJECT_SOURCE_DIR}/sim/data/mocap")
