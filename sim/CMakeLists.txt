@@ -13,3 +13,7 @@ file(GLOB DZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dz/*.cpp)
 add_executable(dz ${DZ_CLI_SOURCES})
 target_link_libraries(dz PRIVATE dz_sim)
 target_compile_options(dz PRIVATE ${DZ_WARNINGS})
+# `dz demo` finds its default mocap clip and plot scripts in the source tree.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dz/demo_cmd.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap"
+             DZ_LOOP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

@@ -32,5 +32,7 @@ const char* zone_usage();
 const char* check_usage();
 int run_zone(const std::vector<std::string>& argv);
 int run_check(const std::vector<std::string>& argv);
+const char* demo_usage();
+int run_demo(const std::vector<std::string>& argv);
 
 }  // namespace dz::cli

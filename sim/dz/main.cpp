@@ -37,6 +37,7 @@ int dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "zone") return dz::cli::run_zone(rest);
   if (cmd == "check") return dz::cli::run_check(rest);
+  if (cmd == "demo") return dz::cli::run_demo(rest);
   std::fprintf(stderr, "dz: error: unknown command '%s' (see dz --help)\n", cmd.c_str());
   return dz::cli::kExitUsage;
 }

@@ -88,6 +88,8 @@ class HumanGeometry {
   // Every joint position (End Sites included): the point human of Part I.
   std::vector<Vec3<double>> points(const std::vector<Vec3<double>>& joints) const { return joints; }
   std::size_t n_bones() const { return bones_.size(); }
+  const std::vector<std::pair<int, int>>& bones() const { return bones_; }
+  const std::vector<double>& radii() const { return radii_; }
 
  private:
   std::vector<std::pair<int, int>> bones_;
