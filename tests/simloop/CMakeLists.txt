@@ -7,3 +7,8 @@ target_link_libraries(test_simloop_plant PRIVATE dz_sim)
 dz_add_test(test_simloop_human test_human.cpp)
 target_link_libraries(test_simloop_human PRIVATE dz_sim)
 target_compile_definitions(test_simloop_human PRIVATE DZ_MOCAP_DIR="${PROJECT_SOURCE_DIR}/sim/data/mocap")
+
+# A 10 s demo scenario (p, pa, p_lagged) through the real core: zero referee violations for p, pa.
+dz_add_test(test_simloop_loop test_loop.cpp TIMEOUT 120)
+target_link_libraries(test_simloop_loop PRIVATE dz_sim)
+target_compile_definitions(test_simloop_loop PRIVATE DZ_MOCAP_DIR="${PROJECT_SOURCE_DIR}/sim/data/mocap")
