@@ -1,7 +1,10 @@
 # Host-side tools. Only sim/ and hal/host/ may include nlohmann/json, <fstream>, <thread>.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB DZ_SIM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
-add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES})
+# Baselines, campaign framework and studies of `dz sim` (docs/sim-output.md).
+file(GLOB DZ_SIM_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.cpp)
+add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES} ${DZ_SIM_STUDY_SOURCES})
 target_include_directories(dz_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dz_sim PUBLIC dz_safety nlohmann_json::nlohmann_json PkgConfig::CCD)
 target_compile_options(dz_sim PRIVATE ${DZ_WARNINGS})

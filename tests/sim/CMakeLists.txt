@@ -21,3 +21,7 @@ target_link_libraries(test_sim_scenario PRIVATE dz_sim)
 dz_add_test(test_sim_zone test_zone_build.cpp)
 target_link_libraries(test_sim_zone PRIVATE dz_sim)
 target_compile_definitions(test_sim_zone PRIVATE DZ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Baselines of the simulation study (sim/baselines): Zanchettin vs an LP scan, inclusions, referee.
+dz_add_test(test_sim_baselines test_baselines.cpp)
+target_link_libraries(test_sim_baselines PRIVATE dz_sim)

@@ -1,0 +1,203 @@
+#include "sim/baselines/baselines.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "safety/kinematics/wire_model.hpp"
+#include "safety/search/closed_form.hpp"
+#include "safety/search/delta_search.hpp"
+
+namespace dz::sim {
+namespace {
+
+BaselineResult fail(Status st) {
+  BaselineResult r;
+  r.status = st == Status::Ok ? Status::InternalMismatch : st;
+  return r;
+}
+
+BrakingPolicy<double> braking_of(Method m, const Chain& chain, const BaselineParams& prm) {
+  BrakingPolicy<double> b;
+  b.Tb = prm.Tb;
+  b.Tr = 0.0;  // the paper's study: no reaction time (Section IV)
+  if (m == Method::PA) {
+    b.mode = BrakingPolicy<double>::Adaptive;
+    b.n_joints = chain.n_joints;
+    for (std::size_t i = 0; i < chain.n_joints; ++i) b.qdd_max[i] = prm.qdd_max[i];
+  }
+  return b;
+}
+
+Status links_of(const Chain& chain, const JV& q, const JV& qd_n, LinkState<double> (&links)[kMaxJoints + 1],
+                std::size_t& nl) {
+  Status st = check_joint_limits(chain, q, qd_n);
+  if (st != Status::Ok) return st;
+  WireModel<double, kMaxJoints> w;
+  st = wire_model(chain, q, qd_n, w);
+  if (st != Status::Ok) return st;
+  return link_states(w, links, nl);
+}
+
+double segment_distance(const LinkState<double>& l, const V3& p) {
+  double d2 = 0;
+  (void)cf_detail::segment_closest(l.r_a, l.r_b, p, d2);
+  return std::sqrt(d2);
+}
+
+// Q(s) = (r_o - r_s) . v_s at s = 0 and s = 1.
+void endpoint_q(const LinkState<double>& l, const V3& p, double& q0, double& q1) {
+  q0 = (p - l.r_a).dot(l.v_a);
+  q1 = (p - l.r_b).dot(l.v_b);
+}
+
+}  // namespace
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::P: return "p";
+    case Method::PA: return "pa";
+    case Method::Z: return "Z";
+    case Method::C: return "C";
+  }
+  return "?";
+}
+
+double zanchettin_link_delta(const LinkState<double>& l, const V3& p, double Tb) {
+  const double d = segment_distance(l, p);
+  double q0 = 0, q1 = 0;
+  endpoint_q(l, p, q0, q1);
+  const double qmax = std::max(q0, q1);
+  if (!(qmax > 0)) return 1.0;  // both constraints inactive (the point is not approached)
+  if (!(d > 0)) return 0.0;     // contact
+  return std::clamp(d * d / (Tb * qmax), 0.0, 1.0);  // eq. 8 with qd = delta qd_n
+}
+
+double costanzo_map(double d_sep, double S, double nu) {
+  if (!(S > 0)) return 1.0;  // link at rest: no braking distance
+  if (d_sep <= S) return 0.0;
+  if (d_sep >= nu * S) return 1.0;
+  const double x = (d_sep - S) / ((nu - 1.0) * S);
+  return x * x * (3.0 - 2.0 * x);  // Fig. 8: C1 cubic between the breakpoints
+}
+
+double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
+                           const CostanzoParams& c) {
+  const double vmax = std::max(l.v_a.norm(), l.v_b.norm());
+  return costanzo_map(d_sep, c.b_factor * vmax * Tb, c.nu);
+}
+
+BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
+                            const std::vector<V3>& points, const BaselineParams& prm) {
+  if (points.size() > kMaxShapes) return fail(Status::CapacityExceeded);
+  if (m == Method::P || m == Method::PA) {
+    // One set per thread: ObstacleSet holds kMaxShapes entries (too large for every call's stack).
+    thread_local std::unique_ptr<ObstacleSet<double>> set;
+    if (!set) set = std::make_unique<ObstacleSet<double>>();
+    set->clear();
+    for (const V3& p : points) {
+      const Status st = set->add_point(p);
+      if (st != Status::Ok) return fail(st);
+    }
+    SearchConfig<double> cfg;
+    cfg.method = ZoneMethod::Analytic;
+    cfg.narrow = NarrowPhase::ClosedForm;
+    cfg.tolerance = prm.tolerance;
+    cfg.braking = braking_of(m, chain, prm);
+    cfg.compute_separation = false;
+    cfg.exact_per_link = false;
+    const DeltaResult<double> r = delta_search(chain, q, qd_n, *set, cfg);
+    if (r.status != Status::Ok) return fail(r.status);
+    BaselineResult out;
+    out.status = Status::Ok;
+    out.delta = r.delta;
+    out.limiting_link = r.limiting_link;
+    return out;
+  }
+  LinkState<double> links[kMaxJoints + 1];
+  std::size_t nl = 0;
+  const Status st = links_of(chain, q, qd_n, links, nl);
+  if (st != Status::Ok) return fail(st);
+  BaselineResult out;
+  out.status = Status::Ok;
+  out.delta = 1.0;
+  for (std::size_t i = 0; i < nl; ++i) {
+    if (!link_moves(links[i], 0.0)) continue;
+    double di = 1.0;
+    if (m == Method::Z) {
+      for (const V3& p : points) di = std::min(di, zanchettin_link_delta(links[i], p, prm.Tb));
+    } else {
+      double d_sep = std::numeric_limits<double>::infinity();
+      for (const V3& p : points) d_sep = std::min(d_sep, segment_distance(links[i], p));
+      di = costanzo_link_delta(links[i], d_sep, prm.Tb, prm.costanzo);
+    }
+    if (di < out.delta) {
+      out.delta = di;
+      out.limiting_link = int(i);
+    }
+  }
+  return out;
+}
+
+BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
+                             const std::vector<V3>& points, const BaselineParams& prm) {
+  if (points.size() > kMaxShapes) return fail(Status::CapacityExceeded);
+  ClosedFormObstacles<double> obs;
+  obs.points = points.data();
+  obs.n_points = points.size();
+  const ClosedFormResult<double> r = closed_form_delta(chain, q, qd_n, obs, braking_of(m, chain, prm));
+  if (r.status != Status::Ok) return fail(r.status);
+  BaselineResult out;
+  out.status = Status::Ok;
+  out.delta = r.delta;
+  out.limiting_link = r.limiting_link;
+  return out;
+}
+
+double adaptive_tb(const JV& qd, std::size_t n_joints, const BaselineParams& prm) {
+  double m = 0;
+  for (std::size_t i = 0; i < n_joints; ++i)
+    m = std::max(m, std::fabs(qd[Eigen::Index(i)]) / prm.qdd_max[i]);  // eq. 14
+  return m;
+}
+
+bool in_zone_p(const LinkState<double>& l, double T, const V3& x) {
+  // f(s) = |r_oa - s r_ba|^2 - T (r_oa - s r_ba) . (v_a + s v_ba) = a s^2 + b s + c  (eq. 3)
+  const V3 roa = x - l.r_a, rba = l.r_b - l.r_a, vba = l.v_b - l.v_a;
+  const double a = rba.squaredNorm() + T * rba.dot(vba);
+  const double b = -2.0 * roa.dot(rba) - T * (roa.dot(vba) - rba.dot(l.v_a));
+  const double c = roa.squaredNorm() - T * roa.dot(l.v_a);
+  double fmin = std::min(c, a + b + c);
+  if (a > 0) {
+    const double s = -b / (2.0 * a);
+    if (s > 0 && s < 1) fmin = std::min(fmin, c - b * b / (4.0 * a));
+  }
+  return fmin < 0;
+}
+
+bool in_zone_Z(const LinkState<double>& l, double Tb, const V3& x) {
+  double q0 = 0, q1 = 0;
+  endpoint_q(l, x, q0, q1);
+  const double qmax = std::max(q0, q1);
+  if (!(qmax > 0)) return false;
+  const double d = segment_distance(l, x);
+  return d * d < Tb * qmax;
+}
+
+double scalera_radius(const LinkState<double>& l, double T, double b_factor) {
+  return b_factor * std::max(l.v_a.norm(), l.v_b.norm()) * T;
+}
+
+bool in_zone_S(const LinkState<double>& l, double radius, const V3& x) {
+  return segment_distance(l, x) < radius;
+}
+
+double zanchettin_extent(const LinkState<double>& l, double Tb) {
+  // |r_o - r_a| <= d + L, so Q <= v (d + L): d^2 < Tb v (d + L) bounds d.
+  const double v = std::max(l.v_a.norm(), l.v_b.norm()), L = (l.r_b - l.r_a).norm();
+  const double k = Tb * v;
+  return 0.5 * (k + std::sqrt(k * k + 4.0 * k * L));
+}
+
+}  // namespace dz::sim

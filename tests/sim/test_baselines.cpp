@@ -1,0 +1,145 @@
+// Baselines of the simulation study (sim/baselines): Zanchettin's closed form against a brute-force
+// scan of its LP over delta, the zone inclusions DZ_p in DZ_Z, the referee bounds, Costanzo's map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "safety/kinematics/presets.hpp"
+#include "safety/kinematics/wire_model.hpp"
+#include "sim/baselines/baselines.hpp"
+
+namespace dz::sim {
+namespace {
+
+struct Rig {
+  Chain chain;
+  std::mt19937_64 g{2823};
+  std::uniform_real_distribution<double> u{0.0, 1.0};
+  Rig() { EXPECT_EQ(make_preset(Preset::ComauSmartSix, chain), Status::Ok); }
+  void state(JV& q, JV& qd) {
+    q.setZero();
+    qd.setZero();
+    for (std::size_t j = 0; j < chain.n_joints; ++j) {
+      const Eigen::Index k = Eigen::Index(j);
+      q[k] = chain.q_min[j] + (chain.q_max[j] - chain.q_min[j]) * u(g);
+      qd[k] = chain.qd_max[j] * (2 * u(g) - 1);
+    }
+  }
+  V3 point() { return V3(3.2 * u(g) - 1.6, 3.2 * u(g) - 1.6, 2.0 * u(g)); }
+  std::size_t links(const JV& q, const JV& qd, LinkState<double> (&l)[kMaxJoints + 1]) {
+    WireModel<double, kMaxJoints> w;
+    std::size_t nl = 0;
+    EXPECT_EQ(wire_model(chain, q, qd, w), Status::Ok);
+    EXPECT_EQ(link_states(w, l, nl), Status::Ok);
+    return nl;
+  }
+};
+
+// Eq. 8 as the LP it is: maximise delta s.t. delta T_b E_i qd_n <= f_i, by scanning delta.
+double zanchettin_scan(const LinkState<double>& l, const V3& p, double Tb) {
+  double d2 = 1e300;
+  for (int k = 0; k <= 20000; ++k) {  // distance to the segment, brute force
+    const double s = k / 20000.0;
+    d2 = std::min(d2, (p - l.r(s)).squaredNorm());
+  }
+  const double e1 = (p - l.r_a).dot(l.v_a), e2 = (p - l.r_a).dot(l.v_b) - (l.r_b - l.r_a).dot(l.v_a);
+  double best = 0;
+  for (int k = 0; k <= 100000; ++k) {
+    const double delta = k / 100000.0;
+    if (delta * Tb * e1 <= d2 && delta * Tb * e2 <= d2) best = delta;
+  }
+  return best;
+}
+
+TEST(Baselines, ZanchettinClosedFormMatchesLpScan) {
+  Rig r;
+  int active = 0;
+  for (int it = 0; it < 60; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    LinkState<double> l[kMaxJoints + 1];
+    const std::size_t nl = r.links(q, qd, l);
+    for (std::size_t i = 1; i < nl; ++i) {
+      // Points near the link so the constraint is active often.
+      const V3 p = l[i].r(r.u(r.g)) + 0.3 * (r.point() - V3(0, 0, 1)) / 1.6;
+      const double cf = zanchettin_link_delta(l[i], p, 0.2823);
+      const double scan = zanchettin_scan(l[i], p, 0.2823);
+      EXPECT_NEAR(cf, scan, 2e-5) << "state " << it << " link " << i;
+      if (cf > 0 && cf < 1) ++active;
+    }
+  }
+  EXPECT_GT(active, 30);  // the comparison exercised the active constraints
+}
+
+TEST(Baselines, ZoneInclusionAndRefereeBounds) {
+  Rig r;
+  BaselineParams prm;
+  int inside_p = 0, inside_z_only = 0, scaled = 0;
+  for (int it = 0; it < 200; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    std::vector<V3> pts;
+    for (int k = 0; k < 20; ++k) pts.push_back(r.point());
+    const BaselineResult ref = referee_delta(Method::P, r.chain, q, qd, pts, prm);
+    const BaselineResult refa = referee_delta(Method::PA, r.chain, q, qd, pts, prm);
+    ASSERT_EQ(ref.status, Status::Ok);
+    ASSERT_EQ(refa.status, Status::Ok);
+    const BaselineResult p = method_delta(Method::P, r.chain, q, qd, pts, prm);
+    const BaselineResult pa = method_delta(Method::PA, r.chain, q, qd, pts, prm);
+    const BaselineResult z = method_delta(Method::Z, r.chain, q, qd, pts, prm);
+    const BaselineResult c = method_delta(Method::C, r.chain, q, qd, pts, prm);
+    ASSERT_EQ(p.status, Status::Ok);
+    ASSERT_EQ(pa.status, Status::Ok);
+    ASSERT_EQ(z.status, Status::Ok);
+    ASSERT_EQ(c.status, Status::Ok);
+    EXPECT_LE(p.delta, ref.delta * (1 + kRefereeSlack) + kRefereeSlack);
+    EXPECT_LE(pa.delta, refa.delta * (1 + kRefereeSlack) + kRefereeSlack);
+    EXPECT_LE(z.delta, ref.delta * (1 + kRefereeSlack) + kRefereeSlack);  // eq. 8 is sufficient
+    EXPECT_GE(p.delta, z.delta - prm.tolerance);  // ours is the less conservative of the two
+    if (ref.delta < 1) ++scaled;
+    LinkState<double> l[kMaxJoints + 1];
+    const std::size_t nl = r.links(q, qd, l);
+    for (std::size_t i = 0; i < nl; ++i) {
+      for (int k = 0; k < 50; ++k) {
+        const V3 x = l[i].r(r.u(r.g)) + 0.5 * (r.point() - V3(0, 0, 1)) / 1.6;
+        const bool in_p = in_zone_p(l[i], prm.Tb, x), in_z = in_zone_Z(l[i], prm.Tb, x);
+        if (in_p) { ++inside_p; EXPECT_TRUE(in_z); }  // DZ_p subset of DZ_Z
+        if (in_z && !in_p) ++inside_z_only;
+        if (in_z) {  // inside the capsule bound of zanchettin_extent
+          EXPECT_LT((x - l[i].r_a).norm(),
+                    zanchettin_extent(l[i], prm.Tb) + (l[i].r_b - l[i].r_a).norm() + 1e-12);
+        }
+      }
+    }
+  }
+  EXPECT_GT(scaled, 20);
+  EXPECT_GT(inside_p, 100);
+  EXPECT_GT(inside_z_only, 100);
+}
+
+TEST(Baselines, CostanzoMapBreakpoints) {
+  EXPECT_EQ(costanzo_map(0.1, 0.2, 2.0), 0.0);
+  EXPECT_EQ(costanzo_map(0.2, 0.2, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(costanzo_map(0.3, 0.2, 2.0), 0.5);
+  EXPECT_EQ(costanzo_map(0.4, 0.2, 2.0), 1.0);
+  EXPECT_EQ(costanzo_map(5.0, 0.0, 2.0), 1.0);  // link at rest
+  // C1 at both breakpoints: one-sided slopes vanish.
+  EXPECT_LT(costanzo_map(0.2 + 1e-6, 0.2, 2.0) / 1e-6, 1e-3);
+  EXPECT_LT((1 - costanzo_map(0.4 - 1e-6, 0.2, 2.0)) / 1e-6, 1e-3);
+}
+
+TEST(Baselines, ScaleraCapsuleAndAdaptiveTb) {
+  LinkState<double> l;
+  l.r_a = V3(0, 0, 0); l.r_b = V3(1, 0, 0); l.v_a = V3(0, 1, 0); l.v_b = V3(0, 2, 0);
+  EXPECT_DOUBLE_EQ(scalera_radius(l, 0.2823), 0.5 * 2 * 0.2823);
+  EXPECT_TRUE(in_zone_S(l, 0.1, V3(0.5, 0.09, 0)));
+  EXPECT_FALSE(in_zone_S(l, 0.1, V3(0.5, 0.11, 0)));
+  BaselineParams prm;
+  JV qd = JV::Zero();
+  qd[0] = 1.3; qd[3] = -7.5;
+  EXPECT_DOUBLE_EQ(adaptive_tb(qd, 6, prm), 7.5 / 15.0);
+}
+
+}  // namespace
+}  // namespace dz::sim
