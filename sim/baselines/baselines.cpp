@@ -18,6 +18,14 @@ BaselineResult fail(Status st) {
   return r;
 }
 
+BaselineResult ok(double delta, int limiting_link) {
+  BaselineResult r;
+  r.status = Status::Ok;
+  r.delta = delta;
+  r.limiting_link = limiting_link;
+  return r;
+}
+
 BrakingPolicy<double> braking_of(Method m, const Chain& chain, const BaselineParams& prm) {
   BrakingPolicy<double> b;
   b.Tb = prm.Tb;
@@ -108,20 +116,13 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
     cfg.compute_separation = false;
     cfg.exact_per_link = false;
     const DeltaResult<double> r = delta_search(chain, q, qd_n, *set, cfg);
-    if (r.status != Status::Ok) return fail(r.status);
-    BaselineResult out;
-    out.status = Status::Ok;
-    out.delta = r.delta;
-    out.limiting_link = r.limiting_link;
-    return out;
+    return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
   }
   LinkState<double> links[kMaxJoints + 1];
   std::size_t nl = 0;
   const Status st = links_of(chain, q, qd_n, links, nl);
   if (st != Status::Ok) return fail(st);
-  BaselineResult out;
-  out.status = Status::Ok;
-  out.delta = 1.0;
+  BaselineResult out = ok(1.0, -1);
   for (std::size_t i = 0; i < nl; ++i) {
     if (!link_moves(links[i], 0.0)) continue;
     double di = 1.0;
@@ -147,12 +148,7 @@ BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV
   obs.points = points.data();
   obs.n_points = points.size();
   const ClosedFormResult<double> r = closed_form_delta(chain, q, qd_n, obs, braking_of(m, chain, prm));
-  if (r.status != Status::Ok) return fail(r.status);
-  BaselineResult out;
-  out.status = Status::Ok;
-  out.delta = r.delta;
-  out.limiting_link = r.limiting_link;
-  return out;
+  return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
 }
 
 double adaptive_tb(const JV& qd, std::size_t n_joints, const BaselineParams& prm) {
