@@ -16,3 +16,6 @@ file(GLOB DZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dz/*.cpp)
 add_executable(dz ${DZ_CLI_SOURCES})
 target_link_libraries(dz PRIVATE dz_sim)
 target_compile_options(dz PRIVATE ${DZ_WARNINGS})
+# Plot scripts of the studies (DZ_PLOTS_DIR in the environment overrides it at run time).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS DZ_PLOTS_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots")

@@ -91,9 +91,9 @@ double costanzo_map(double d_sep, double S, double nu) {
 }
 
 double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
-                           const CostanzoParams& c) {
+                           const CostanzoParams& c, double speed_scale) {
   const double vmax = std::max(l.v_a.norm(), l.v_b.norm());
-  return costanzo_map(d_sep, c.b_factor * vmax * Tb, c.nu);
+  return costanzo_map(d_sep, speed_scale * c.b_factor * vmax * Tb, c.nu);
 }
 
 BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
@@ -132,6 +132,17 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
       double d_sep = std::numeric_limits<double>::infinity();
       for (const V3& p : points) d_sep = std::min(d_sep, segment_distance(links[i], p));
       di = costanzo_link_delta(links[i], d_sep, prm.Tb, prm.costanzo);
+      if (prm.costanzo.speed == CostanzoSpeed::Scaled && di < 1.0) {
+        // Largest delta with delta <= map(d, delta S^n): g(delta) = map(d, delta S^n) - delta is
+        // decreasing (map is non-increasing in S), so bisect on its sign; lo stays feasible.
+        double lo = di, hi = 1.0;
+        for (int k = 0; k < kCostanzoBisection; ++k) {  // bound: kCostanzoBisection
+          const double mid = 0.5 * (lo + hi);
+          if (costanzo_link_delta(links[i], d_sep, prm.Tb, prm.costanzo, mid) >= mid) lo = mid;
+          else hi = mid;
+        }
+        di = lo;
+      }
     }
     if (di < out.delta) {
       out.delta = di;
@@ -144,9 +155,28 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
 BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                              const std::vector<V3>& points, const BaselineParams& prm) {
   if (points.size() > kMaxShapes) return fail(Status::CapacityExceeded);
+  // Sound pruning (speed only): a point at distance >= T(1) v_max from every link satisfies
+  // |r_os|^2 >= T |r_os| |v_s| >= T r_os . v_s for all s, so its product bound K >= T(1) and it
+  // cannot lower delta* below 1 (closed_form.hpp). The others go to the core's closed form.
+  LinkState<double> links[kMaxJoints + 1];
+  std::size_t nl = 0;
+  const Status ls = links_of(chain, q, qd_n, links, nl);
+  if (ls != Status::Ok) return fail(ls);
+  const double T1 = m == Method::PA ? adaptive_tb(qd_n, chain.n_joints, prm) : prm.Tb;
+  thread_local std::vector<V3> near;
+  near.clear();
+  for (const V3& p : points) {
+    for (std::size_t i = 0; i < nl; ++i) {
+      const double reach = T1 * std::max(links[i].v_a.norm(), links[i].v_b.norm());
+      if (segment_distance(links[i], p) < reach * (1 + 1e-6) + 1e-9) {
+        near.push_back(p);
+        break;
+      }
+    }
+  }
   ClosedFormObstacles<double> obs;
-  obs.points = points.data();
-  obs.n_points = points.size();
+  obs.points = near.data();
+  obs.n_points = near.size();
   const ClosedFormResult<double> r = closed_form_delta(chain, q, qd_n, obs, braking_of(m, chain, prm));
   return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
 }

@@ -31,10 +31,18 @@ const char* method_name(Method m);  // "p", "pa", "Z", "C"
 // delta_i = 0 for d_sep <= S_i, 1 for d_sep >= nu S_i and the C1 cubic 3x^2 - 2x^3,
 // x = (d - S) / ((nu - 1) S), in between (Fig. 8); delta = min_i delta_i. The breakpoints of
 // Fig. 8 are not published: S and nu S are OUR reading, configurable here.
+// Which link speed enters B_i: the paper says "the maximum velocity of the i-th link". Scaled
+// (default): the speed the robot will actually run at, delta v_i,max^n, so B_i shrinks as the
+// robot slows down and delta is the largest fixed point delta <= min_i map(d_i, delta S_i^n)
+// (found by bisection); Nominal: the nominal speed v_i,max^n, which stalls the robot for good once
+// d_sep <= S_i (delta = 0 does not change S_i).
+enum class CostanzoSpeed { Scaled, Nominal };
 struct CostanzoParams {
   double nu{2.0};        // upper breakpoint factor (the paper: nu = 2, "as in [24]")
   double b_factor{0.5};  // B_i = b_factor v_i,max T_b (the paper: 1/2)
+  CostanzoSpeed speed{CostanzoSpeed::Scaled};
 };
+inline constexpr int kCostanzoBisection = 40;  // fixed-point bisection steps (2^-40 in delta)
 
 struct BaselineParams {
   double Tb{0.2823};  // s, constant braking time (Section IV.A)
@@ -64,9 +72,10 @@ inline constexpr double kRefereeSlack = 1e-9;  // relative + absolute rounding a
 // delta_Z = min(1, min over Q > 0 of d^2 / (T_b Q)), 0 on contact. (Q is affine in s for a
 // rigid link, r_ba . v_ba = 0, so the endpoint constraints cover the whole link.)
 double zanchettin_link_delta(const LinkState<double>& l, const V3& p, double Tb);
-// Costanzo's Fig. 8 mapping for one link: d_sep = distance segment-to-nearest point.
+// Costanzo's Fig. 8 mapping for one link at the nominal speed: d_sep = distance of the segment to
+// the nearest point, S = b_factor v_i,max^n T_b scaled by `speed_scale` (1 = nominal).
 double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
-                           const CostanzoParams& c);
+                           const CostanzoParams& c, double speed_scale = 1.0);
 double costanzo_map(double d_sep, double S, double nu);  // Fig. 8
 
 // ---- Zones for volumes (Part II), at delta = 1 ----

@@ -32,5 +32,8 @@ const char* zone_usage();
 const char* check_usage();
 int run_zone(const std::vector<std::string>& argv);
 int run_check(const std::vector<std::string>& argv);
+// dz sim <study> | dz sim merge (sim_cmd.cpp, docs/sim-output.md)
+const char* sim_usage();
+int run_sim(const std::vector<std::string>& argv);
 
 }  // namespace dz::cli

@@ -18,6 +18,8 @@ const char* kUsage =
     "        write each link's danger-zone mesh (DIR/link_<i>.<ext>) and DIR/zones.<ext>\n"
     "  check SCENARIO.json | check --batch\n"
     "        compute the scaling factor delta for a scenario (JSON out; --batch: JSON Lines)\n"
+    "  sim <study> --out DIR [--runs N --seed S --jobs N --shard i/N --only K] | sim merge DIR...\n"
+    "        the paper's simulation studies as campaigns (dz sim --help, docs/sim-output.md)\n"
     "\n"
     "  dz --help, dz <command> --help   show help\n"
     "\n"
@@ -37,6 +39,7 @@ int dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "zone") return dz::cli::run_zone(rest);
   if (cmd == "check") return dz::cli::run_check(rest);
+  if (cmd == "sim") return dz::cli::run_sim(rest);
   std::fprintf(stderr, "dz: error: unknown command '%s' (see dz --help)\n", cmd.c_str());
   return dz::cli::kExitUsage;
 }

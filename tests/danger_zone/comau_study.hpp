@@ -1,6 +1,7 @@
 // Table III study (paper Section V): per Comau link, mean relative volume error of the convex
 // representations against the exact zone, over random states (q within limits, |qd| <= qd_max,
-// Tb = 0.2823 s). Shared by the test (test_table3.cpp) and the tool (table3_study.cpp).
+// Tb = 0.2823 s). The per-state computation is sim/studies/table3_core.hpp (shared with
+// `dz sim table3`); this aggregator keeps the test's generator (mt19937_64, seed 2823).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "dz_volume.hpp"
+#include "sim/studies/table3_core.hpp"
 #include "safety/danger_zone/exact_mesh.hpp"
 #include "safety/danger_zone/sampled_hull.hpp"
 #include "safety/kinematics/presets.hpp"
@@ -16,8 +18,8 @@
 
 namespace dzt {
 
-constexpr int kComauLinks = 6;
-constexpr double kPaperTable3[kComauLinks] = {0.0, 3.9, 0.9, 6.5, 0.0, 0.7};  // percent
+using dz::sim::kComauLinks;
+using dz::sim::kPaperTable3;
 
 struct Table3 {
   long n_states{0};
@@ -53,32 +55,13 @@ inline Table3 comau_table3(long n_states, std::uint64_t seed, bool meshes) {
   dz::ExactMeshDefault<double> mesh;
   std::vector<double> rel[kComauLinks];
   for (long it = 0; it < n_states; ++it) {
-    dz::JointVector<double, dz::kMaxJoints> q = dz::JointVector<double, dz::kMaxJoints>::Zero();
-    dz::JointVector<double, dz::kMaxJoints> qd = q;
-    for (std::size_t j = 0; j < chain.n_joints; ++j) {
-      const Eigen::Index k = static_cast<Eigen::Index>(j);
-      q[k] = chain.q_min[j] + (chain.q_max[j] - chain.q_min[j]) * u01(g);
-      qd[k] = chain.qd_max[j] * (2.0 * u01(g) - 1.0);
-    }
-    dz::WireModel<double, dz::kMaxJoints> w;
-    dz::LinkState<double> links[dz::kMaxJoints + 1];
-    std::size_t nl = 0;
-    if (dz::wire_model(chain, q, qd, w) != dz::Status::Ok ||
-        dz::link_states(w, links, nl) != dz::Status::Ok || nl != kComauLinks) {
-      t.status_errors++;
-      continue;
-    }
+    dz::JointVector<double, dz::kMaxJoints> q, qd;
+    dz::sim::random_joint_state(chain, [&] { return u01(g); }, q, qd);
+    dz::sim::LinkVolumes v[kComauLinks];
+    t.status_errors += dz::sim::table3_state(chain, q, qd, Tb, meshes, hull, mesh, v);
     for (int i = 0; i < kComauLinks; ++i) {
-      dz::DangerZone<double> z;
-      dz::ExactDz<double> e;
-      if (dz::make_danger_zone(links[i], Tb, 1.0, z) != dz::Status::Ok ||
-          dz::make_exact_dz(links[i], Tb, 1.0, e) != dz::Status::Ok) {
-        t.status_errors++;
-        continue;
-      }
-      const double ve = exact_dz_volume(e);
-      if (!(ve > 1e-12)) continue;  // below 1 mm^3 the ratio is rounding noise
-      const double va = round_cone_volume(z);
+      if (!v[i].used) continue;
+      const double ve = v[i].ve, va = v[i].va;
       const double ra = (va - ve) / ve;
       t.n_used[i]++;
       rel[i].push_back(ra);
@@ -86,11 +69,7 @@ inline Table3 comau_table3(long n_states, std::uint64_t seed, bool meshes) {
       t.max_a[i] = std::fmax(t.max_a[i], ra);
       t.min_a[i] = std::fmin(t.min_a[i], ra);
       if (meshes) {
-        if (hull.build(z) != dz::Status::Ok || mesh.build(z, links[i], Tb, 1.0) != dz::Status::Ok) {
-          t.status_errors++;
-          continue;
-        }
-        const double vb = mesh_volume(hull), vc = mesh_volume(mesh);
+        const double vb = v[i].vb, vc = v[i].vc;
         t.sigma_b[i] += (vb - ve) / ve;
         t.sigma_c[i] += (vc - ve) / ve;
         t.min_b_minus_a = std::fmin(t.min_b_minus_a, (vb - va) / ve);

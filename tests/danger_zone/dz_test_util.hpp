@@ -9,6 +9,7 @@
 
 #include "safety/danger_zone/danger_zone.hpp"
 #include "safety/danger_zone/local_frame.hpp"
+#include "sim/studies/volumes.hpp"
 
 namespace dzt {
 
@@ -125,18 +126,7 @@ double support_value(const Mesh& m, const V3& d) {
   return best;
 }
 
-// Signed volume enclosed by a closed triangle mesh (divergence theorem).
-template <class Mesh>
-double mesh_volume(const Mesh& m) {
-  const auto& tri = Mesh::triangles();
-  double v = 0;
-  for (std::size_t f = 0; f < Mesh::kTriangles; ++f) {
-    const V3 a = m.vertex[tri[f][0]].template cast<double>();
-    const V3 b = m.vertex[tri[f][1]].template cast<double>();
-    const V3 c = m.vertex[tri[f][2]].template cast<double>();
-    v += a.dot(b.cross(c));
-  }
-  return v / 6.0;
-}
+// Signed volume enclosed by a closed triangle mesh (shared with the studies).
+using dz::sim::mesh_volume;
 
 }  // namespace dzt
