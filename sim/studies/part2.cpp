@@ -116,11 +116,19 @@ RunOutput run_part2(const Part2Opts& o, RunRng& rng) {
   const double unit = box.volume() / double(n);
   // Cross-check on the largest link, in its own box.
   const LinkState<double>& L = links[xl];
-  QmcBox xb = QmcBox::empty();
-  include_zone_boxes(xb, L, T, Ta, 0.0, rS[xl]);
-  const double xp = hammersley_volume(xb, n, [&](const V3& x) { return in_zone_p(L, T, x); });
-  const double xpa = hammersley_volume(xb, n, [&](const V3& x) { return in_zone_p(L, Ta, x); });
-  const double xs = hammersley_volume(xb, n, [&](const V3& x) { return in_zone_S(L, rS[xl], x); });
+  // Each method in the tight box of its own zone (a small zone in a large box has a large
+  // relative QMC error): the round-cone box for p and pa, the capsule box for S.
+  auto own_box = [&](double Tz, double r) {
+    QmcBox b = QmcBox::empty();
+    for (const auto& [pt, v] : {std::pair{L.r_a, L.v_a}, std::pair{L.r_b, L.v_b}}) {
+      if (r > 0) b.include(pt, r);
+      else b.include(pt + 0.5 * Tz * v, 0.5 * Tz * v.norm());
+    }
+    return b;
+  };
+  const double xp = hammersley_volume(own_box(T, 0), n, [&](const V3& x) { return in_zone_p(L, T, x); });
+  const double xpa = hammersley_volume(own_box(Ta, 0), n, [&](const V3& x) { return in_zone_p(L, Ta, x); });
+  const double xs = hammersley_volume(own_box(0, rS[xl]), n, [&](const V3& x) { return in_zone_S(L, rS[xl], x); });
   RunOutput out;
   out.tables.push_back({{cell(Ta), cell(box.volume()), cell(double(hit_p) * unit),
                          cell(double(hit_pa) * unit), cell(double(hit_Z) * unit),

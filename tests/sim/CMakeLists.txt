@@ -25,3 +25,17 @@ target_compile_definitions(test_sim_zone PRIVATE DZ_EXAMPLES_DIR="${PROJECT_SOUR
 # Baselines of the simulation study (sim/baselines): Zanchettin vs an LP scan, inclusions, referee.
 dz_add_test(test_sim_baselines test_baselines.cpp)
 target_link_libraries(test_sim_baselines PRIVATE dz_sim)
+
+# Campaign framework: Hammersley vectors, determinism, --jobs/--shard/merge byte identity.
+dz_add_test(test_sim_campaign test_campaign.cpp)
+target_link_libraries(test_sim_campaign PRIVATE dz_sim)
+
+# Small versions of part1 (20 runs), part2 (20 states), table3 (300 states) with their asserts.
+dz_add_test(test_sim_studies test_studies.cpp TIMEOUT 300)
+target_link_libraries(test_sim_studies PRIVATE dz_sim)
+
+# A small campaign through GNU parallel: 3 shards merged byte-identical to the unsharded run.
+add_test(NAME sim_campaign_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_parallel.sh $<TARGET_FILE:dz>)
+set_tests_properties(sim_campaign_parallel PROPERTIES SKIP_RETURN_CODE ${DZ_TEST_SKIP_CODE})
+dz_set_test(sim_campaign_parallel TIMEOUT 120)
