@@ -15,6 +15,7 @@ dz_add_test(test_closed_form_vs_search test_closed_form_vs_search.cpp LABELS cro
             TIMEOUT 60)  # 9.0 s Release, 39 s ASan
 dz_add_test(test_safety_property_monotone test_safety_property_monotone.cpp LABELS property)
 dz_add_test(test_safety_property_experiments test_safety_property_experiments.cpp LABELS property)
+target_link_libraries(test_safety_property_experiments PRIVATE dz_sim)  # sim/loop/paper_experiments
 dz_add_test(test_delta_search_swept test_delta_search_swept.cpp)
 dz_add_test(test_domain_limits test_domain_limits.cpp)
 dz_add_test(test_closed_form_domain test_closed_form_domain.cpp)
