@@ -23,3 +23,5 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dz/demo_cmd.cpp APPEND PROPERTY 
 # Plot scripts of the studies (DZ_PLOTS_DIR in the environment overrides it at run time).
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.cpp APPEND PROPERTY
              COMPILE_DEFINITIONS DZ_PLOTS_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/studies/part3.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_PART3_MOCAP="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap/cmu_131_01_start_walk_stop.bvh")

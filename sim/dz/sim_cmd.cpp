@@ -22,6 +22,7 @@ const char* kSimUsage =
     "  part2    danger-zone volumes of p, pa, Z, S over random states (Figs. 12-13)\n"
     "           [--qmc-points N (100000)] [--states paths|uniform (paths)]\n"
     "  table3   convex-hull volume error per Comau link (Table III) [--no-meshes]\n"
+    "  part3    mocap mesh human, legs of 1 s and 2 s, delta of p, Z, C (Figs. 15-16)\n"
     "  experiments  the paper's three experiments, human far/near/too close (Figs. 19-21)\n"
     "\n"
     "campaign options (every study):\n"
@@ -59,7 +60,7 @@ struct StudyCli {
   std::uint64_t default_seed;
 };
 const StudyCli kStudies[] = {{"part1", 1000, 1}, {"part2", 1000, 2}, {"table3", 100000, 2823},
-                             {"experiments", 3, 1}};
+                             {"experiments", 3, 1}, {"part3", 2, 1}};
 
 int run_study(const StudyCli& sc, const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"out", "runs", "seed", "only", "shard", "jobs", "qmc-points", "states", "set"},

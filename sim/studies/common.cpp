@@ -62,6 +62,7 @@ Study make_study(const std::string& name, const Json& config) {
   if (name == "part2") return make_part2(config);
   if (name == "table3") return make_table3(config);
   if (name == "experiments") return make_experiments(config);
+  if (name == "part3") return make_part3(config);
   throw cli::UsageError("unknown study '" + name + "'");
 }
 

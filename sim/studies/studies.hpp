@@ -18,7 +18,8 @@ Study make_study(const std::string& name, const Json& config);
 Study make_part1(const Json& config);
 Study make_part2(const Json& config);
 Study make_table3(const Json& config);
-Study make_experiments(const Json& config);  // sim/studies/experiments.cpp (Section V.B)
+Study make_experiments(const Json& config);
+Study make_part3(const Json& config);  // sim/studies/part3.cpp (Section IV.C)  // sim/studies/experiments.cpp (Section V.B)
 
 // Statistics of a sample (summary.json "mean", "std", ... ; NaN-free input).
 struct Stats {
