@@ -35,6 +35,7 @@ using namespace dz::sim;
 const char* demo_usage() {
   return "usage: dz demo [--out DIR] [--bvh FILE] [--human-x M] [--human-y M] [--heading DEG]\n"
          "               [--latency S] [--noise M] [--drop P] [--seed N] [--no-plots]\n"
+         "               [--repr capsules|mesh|shoulder_capsule|points] [--lag-qdd-scale F]\n"
          "  The Comau on the bridge path, the mocap human walking in, reaching into the path\n"
          "  and leaving, in closed loop with the safety core (methods p, pa, p_lagged).\n"
          "  Writes DIR (default ./dz-demo-out): demo_<method>.csv, human.csv, demo_*.png,\n"
@@ -159,7 +160,7 @@ void write_report(const std::string& path, const std::vector<MethodRun>& runs, c
 int run_demo(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv,
                             {"out", "bvh", "human-x", "human-y", "heading", "latency", "noise",
-                             "drop", "seed"},
+                             "drop", "seed", "repr", "lag-qdd-scale"},
                             {"no-plots", "help", "quiet"});
   if (a.has("help")) {
     std::fputs(demo_usage(), stdout);
@@ -175,9 +176,17 @@ int run_demo(const std::vector<std::string>& argv) {
   cfg.perception.latency = number_opt(a, "latency", 0.0, 0.0, 0.2);
   cfg.perception.noise = number_opt(a, "noise", 0.0, 0.0, 0.1);  // <= Z_d (margins.hpp)
   cfg.perception.drop_probability = number_opt(a, "drop", 0.0, 0.0, 0.9);
+  // p_lagged decelerates with qdd_max times this factor (1: the chain's bounds).
+  cfg.lag_qdd_scale = number_opt(a, "lag-qdd-scale", 1.0, 0.01, 100.0);
   const double seed = number_opt(a, "seed", 1.0, 0.0, 9.007e15);
   if (seed != std::floor(seed)) throw UsageError("option '--seed': expected an integer");
   cfg.perception.seed = std::uint64_t(seed);
+  const std::string repr = a.get("repr", "capsules");
+  if (repr == "capsules") cfg.repr = HumanRepr::Capsules;
+  else if (repr == "mesh") cfg.repr = HumanRepr::Mesh;
+  else if (repr == "shoulder_capsule") cfg.repr = HumanRepr::ShoulderCapsule;
+  else if (repr == "points") cfg.repr = HumanRepr::Points;
+  else throw UsageError("option '--repr': expected capsules, mesh, shoulder_capsule or points, got '" + repr + "'");
   const std::string out = a.get("out", "dz-demo-out");
   const bool plots = !a.has("no-plots");
   const bool quiet = a.has("quiet");
@@ -222,6 +231,7 @@ int run_demo(const std::vector<std::string>& argv) {
     conf["noise_m"] = cfg.perception.noise;
     conf["drop_probability"] = cfg.perception.drop_probability;
     conf["human_repr"] = repr_name(cfg.repr);
+    conf["lag_qdd_scale"] = cfg.lag_qdd_scale;
     conf["t_end_s"] = cfg.t_end;
     write_report(tmp + "/report.md", runs, conf);
     Json sum;

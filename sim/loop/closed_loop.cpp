@@ -96,7 +96,7 @@ LoopResult run_closed_loop(const DhChain<double, kMaxJoints>& chain,
   std::unique_ptr<Controller> ctl;
   if (cfg.lagged) {
     JointVec qdd = JointVec::Zero();
-    for (std::size_t i = 0; i < chain.n_joints; ++i) qdd[Eigen::Index(i)] = chain.qdd_max[i];
+    for (std::size_t i = 0; i < chain.n_joints; ++i) qdd[Eigen::Index(i)] = cfg.lag_qdd_scale * chain.qdd_max[i];
     ctl = std::make_unique<LaggedController>(traj, cfg.dt, qdd);
   } else {
     ctl = std::make_unique<ScaledTimeController>(traj, cfg.dt);

@@ -31,7 +31,8 @@ struct LoopConfig {
   HumanRepr repr{HumanRepr::Capsules};
   PerceptionConfig perception{};
   double max_age{0.25};  // s, older perception -> delta = 0 (stale input, fail safe)
-  bool lagged{false};    // LaggedController with the chain's qdd_max
+  bool lagged{false};    // LaggedController with the chain's qdd_max ...
+  double lag_qdd_scale{1.0};  // ... times this factor (< 1: a robot that decelerates slower)
   SearchConfig<double> search{};
 };
 

@@ -30,6 +30,7 @@ struct Part3Opts {
   double dt{0.002};
   long decimate{10};
   double human_x{3.6};
+  double t_end{0};  // s, 0 = the whole human script
   std::string bvh{DZ_PART3_MOCAP};
 };
 
@@ -67,7 +68,8 @@ RunOutput run_part3(const Part3Opts& o, long run) {
     long violations = 0, errors = 0;
     double sum = 0;
     long n = 0;
-    for (long k = 0; double(k) * o.dt <= d.human->duration(); ++k) {
+    const double t_end = o.t_end > 0 ? std::min(o.t_end, d.human->duration()) : d.human->duration();
+    for (long k = 0; double(k) * o.dt <= t_end; ++k) {
       const PlantState st = ctl.state();
       const double t = double(k) * o.dt;
       const std::vector<Triangle> tris = d.geometry->mesh(d.track->joints(t));
@@ -148,6 +150,7 @@ Study make_part3(const Json& config) {
   o.dt = c.get<double>("dt", o.dt);
   o.decimate = c.get<long>("decimate", o.decimate);
   o.human_x = c.get<double>("human_x", o.human_x);
+  o.t_end = c.get<double>("t_end", o.t_end);
   if (!(o.dt > 0 && o.dt <= 0.05)) throw cli::UsageError("part3: dt must be in (0, 0.05] s");
   if (o.decimate < 1) throw cli::UsageError("part3: decimate must be >= 1");
   Study s;

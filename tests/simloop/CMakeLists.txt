@@ -12,3 +12,7 @@ target_compile_definitions(test_simloop_human PRIVATE DZ_MOCAP_DIR="${PROJECT_SO
 dz_add_test(test_simloop_loop test_loop.cpp TIMEOUT 120)
 target_link_libraries(test_simloop_loop PRIVATE dz_sim)
 target_compile_definitions(test_simloop_loop PRIVATE DZ_MOCAP_DIR="${PROJECT_SOURCE_DIR}/sim/data/mocap")
+
+# Small part3 (10 s, one run) and experiments (10 ms) through their Study objects.
+dz_add_test(test_simloop_studies test_studies_loop.cpp TIMEOUT 60)
+target_link_libraries(test_simloop_studies PRIVATE dz_sim)
