@@ -11,6 +11,9 @@ file(GLOB DZ_SIM_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bas
 add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES} ${DZ_SIM_LOOP_SOURCES} ${DZ_SIM_STUDY_SOURCES})
 target_include_directories(dz_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dz_sim PUBLIC dz_safety nlohmann_json::nlohmann_json PkgConfig::CCD)
+# FCL (Debian libfcl-dev) for `dz sim table2` only.
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+target_link_libraries(dz_sim PRIVATE PkgConfig::FCL)
 target_compile_options(dz_sim PRIVATE ${DZ_WARNINGS})
 file(GLOB DZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dz/*.cpp)
 add_executable(dz ${DZ_CLI_SOURCES})

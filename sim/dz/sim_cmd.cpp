@@ -22,6 +22,7 @@ const char* kSimUsage =
     "  part2    danger-zone volumes of p, pa, Z, S over random states (Figs. 12-13)\n"
     "           [--qmc-points N (100000)] [--states paths|uniform (paths)]\n"
     "  table3   convex-hull volume error per Comau link (Table III) [--no-meshes]\n"
+    "  table2   time of one collision query: ours, libccd, FCL (Table II); use --jobs 1\n"
     "\n"
     "campaign options (every study):\n"
     "  --out DIR        output folder (written as DIR.partial-PID, renamed when complete)\n"
@@ -57,7 +58,8 @@ struct StudyCli {
   long default_runs;
   std::uint64_t default_seed;
 };
-const StudyCli kStudies[] = {{"part1", 1000, 1}, {"part2", 1000, 2}, {"table3", 100000, 2823}};
+const StudyCli kStudies[] = {
+    {"part1", 1000, 1}, {"part2", 1000, 2}, {"table3", 100000, 2823}, {"table2", 1000, 3}};
 
 int run_study(const StudyCli& sc, const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"out", "runs", "seed", "only", "shard", "jobs", "qmc-points", "states", "set"},

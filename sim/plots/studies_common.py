@@ -40,7 +40,7 @@ def violin_box(ax, data, labels, ylabel, log=False):
     means = [sum(d) / len(d) for d in raw]
     if log:
         means = [math.log10(m) for m in means]
-        ax.yaxis.set_major_formatter(FuncFormatter(lambda y, _: "$10^{%g}$" % y))
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda y, _: "%.3g" % (10 ** y)))
     ax.scatter(pos, means, marker="D", color="black", s=18, zorder=3, label="mean")
     ax.set_xticks(pos)
     ax.set_xticklabels(labels)

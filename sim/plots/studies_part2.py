@@ -27,9 +27,12 @@ r = summary["ratios"]
 fig, axes = sc.plt.subplots(1, 2, figsize=(8, 4), gridspec_kw={"width_ratios": [2, 1]})
 sc.violin_box(axes[0], [ratio["S"], ratio["Z"]], ["$\\mu_S/\\mu_p$", "$\\mu_Z/\\mu_p$"],
               "ratio of volumes (1)", log=True)
-axes[0].set_title("mean %.2f (paper ~10) and %.2f (paper ~3)" % (r["S/p"], r["Z/p"]), fontsize=9)
+rm = summary["ratios_of_means"]
+axes[0].set_title("mean of ratios %.2f / %.2f, ratio of means %.2f / %.2f\n(paper ~10 / ~3)"
+                  % (r["S/p"], r["Z/p"], rm["S/p"], rm["Z/p"]), fontsize=9)
 sc.violin_box(axes[1], [ratio["pa"]], ["$\\mu_{pa}/\\mu_p$"], "ratio of volumes (1)", log=True)
-axes[1].set_title("mean %.3f (paper < 0.8)" % r["pa/p"], fontsize=9)
+axes[1].set_title("mean of ratios %.3f, ratio of means %.3f\n(paper < 0.8)"
+                  % (r["pa/p"], rm["pa/p"]), fontsize=9)
 fig.suptitle("Part II: ratios of danger-zone volumes, %d states (cf. paper Fig. 13)" % n)
 fig.tight_layout()
 fig.savefig(os.path.join(out, "part2_ratios.png"))

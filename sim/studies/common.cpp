@@ -61,6 +61,7 @@ Study make_study(const std::string& name, const Json& config) {
   if (name == "part1") return make_part1(config);
   if (name == "part2") return make_part2(config);
   if (name == "table3") return make_table3(config);
+  if (name == "table2") return make_table2(config);
   throw cli::UsageError("unknown study '" + name + "'");
 }
 

@@ -1,6 +1,7 @@
 // The studies of `dz sim` (docs/sim-output.md, docs/reproduction.md), each a campaign Study:
 //   part1   traversal times of p, pa, Z, C among random point obstacles (Section IV.A, Figs. 9-10)
 //   part2   danger-zone volumes of p, pa, Z, S over random states (Section IV.B, Figs. 12-13)
+//   table2  time of one collision query: ours, libccd, FCL (Table II)
 //   table3  relative volume error of the convex representations per Comau link (Table III)
 // make_study(name, config) rebuilds a study from its name and options (config keys absent take
 // their defaults); `dz sim merge` uses it on the manifest of the slices.
@@ -18,6 +19,7 @@ Study make_study(const std::string& name, const Json& config);
 Study make_part1(const Json& config);
 Study make_part2(const Json& config);
 Study make_table3(const Json& config);
+Study make_table2(const Json& config);
 
 // Statistics of a sample (summary.json "mean", "std", ... ; NaN-free input).
 struct Stats {
