@@ -33,7 +33,7 @@ struct Part1Opts {
   double min_duration{1.0}, max_duration{5.0};
   double min_tcp_distance{0.8};  // m
   double clearance{0.02};        // m (links are segments: "collision-free" with 2 cm)
-  long path_samples{100};
+  long path_samples{1000};  // a link moves <= ~3 mm between samples, far below the clearance
   double timeout_factor{20.0};   // a run stops at timeout_factor * T (counted as a timeout)
   double box_lo[3]{-1.6, -1.6, 0.0}, box_hi[3]{1.6, 1.6, 2.0};
   BaselineParams prm{};

@@ -3,7 +3,9 @@
 //          step), none for Z (eq. 8 is a sufficient condition), no timeouts, T_p <= T_Z on average;
 //   part2 (20 states): mu_p <= mu_Z in every state with the same QMC points (DZ_p in DZ_Z), the
 //          zone test agrees with the core's referee, analytic and QMC volumes agree;
-//   table3 (300 states): the round cone never smaller than the exact zone; links 1, 5 exact.
+//   table3 (300 states): the round cone never smaller than the exact zone; links 1, 5 exact;
+//   table2 (30 pairs, 2 repetitions): every library answers; the containing hull collides
+//          whenever the analytic zone does; about half of the pairs collide (no timing asserted).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -82,6 +84,20 @@ TEST(Studies, Table3SmallRoundConeContainsExactZone) {
   for (int i = 0; i < 6; ++i)
     EXPECT_GE(s["links"][std::size_t(i)]["b_sampled_hull"]["mean"].get<double>(),
               s["links"][std::size_t(i)]["a_round_cone"]["mean"].get<double>()) << i;
+}
+
+TEST(Studies, Table2SmallAnswersAgree) {
+  Out out("table2");
+  const Json s = run("table2", Json{{"reps", 2}}, 30, out);
+  EXPECT_EQ(s["methods"]["hull435_gjk"]["violations"], 0);
+  const long c = s["methods"]["analytic_gjk"]["collisions"].get<long>();
+  EXPECT_GT(c, 5);
+  EXPECT_LT(c, 27);
+  // Our GJK, libccd GJK and MPR and FCL GJK see the same 434-vertex hull: same answers except
+  // for pairs touching within the tolerances (none expected in 30 random pairs).
+  for (const char* m : {"ccd_gjk", "ccd_mpr", "fcl_gjk_hull"})
+    EXPECT_NEAR(s["methods"][m]["collisions"].get<double>(),
+                s["methods"]["hull435_gjk"]["collisions"].get<double>(), 1.0) << m;
 }
 
 }  // namespace
