@@ -7,6 +7,7 @@
 
 #include "safety/kinematics/presets.hpp"
 #include "safety/kinematics/wire_model.hpp"
+#include "safety/search/closed_form.hpp"
 #include "sim/baselines/baselines.hpp"
 
 namespace dz::sim {
@@ -116,6 +117,39 @@ TEST(Baselines, ZoneInclusionAndRefereeBounds) {
   EXPECT_GT(scaled, 20);
   EXPECT_GT(inside_p, 100);
   EXPECT_GT(inside_z_only, 100);
+}
+
+// The referee prunes far points before the closed form: the result must equal the core's
+// closed_form_delta on all points (constant and adaptive braking), exactly.
+TEST(Baselines, RefereePruningIsExact) {
+  Rig r;
+  BaselineParams prm;
+  int limited = 0;
+  for (int it = 0; it < 300; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    std::vector<V3> pts;
+    for (int k = 0; k < 40; ++k) pts.push_back(r.point());
+    for (Method m : {Method::P, Method::PA}) {
+      BrakingPolicy<double> b;
+      b.Tb = prm.Tb;
+      if (m == Method::PA) {
+        b.mode = BrakingPolicy<double>::Adaptive;
+        b.n_joints = r.chain.n_joints;
+        for (std::size_t i = 0; i < r.chain.n_joints; ++i) b.qdd_max[i] = prm.qdd_max[i];
+      }
+      ClosedFormObstacles<double> obs;
+      obs.points = pts.data();
+      obs.n_points = pts.size();
+      const ClosedFormResult<double> full = closed_form_delta(r.chain, q, qd, obs, b);
+      const BaselineResult ref = referee_delta(m, r.chain, q, qd, pts, prm);
+      ASSERT_EQ(full.status, Status::Ok);
+      ASSERT_EQ(ref.status, Status::Ok);
+      EXPECT_EQ(ref.delta, full.delta) << it;
+      if (full.delta < 1) ++limited;
+    }
+  }
+  EXPECT_GT(limited, 100);
 }
 
 TEST(Baselines, CostanzoMapBreakpoints) {
