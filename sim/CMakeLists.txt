@@ -1,11 +1,30 @@
 # Host-side tools. Only sim/ and hal/host/ may include nlohmann/json, <fstream>, <thread>.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB DZ_SIM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
-add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES})
+# Closed-loop simulator models (docs/simulator.md).
+file(GLOB DZ_SIM_LOOP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plant/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/human/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/perception/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/referee/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/loop/*.cpp)
+# Baselines, campaign framework and studies of `dz sim` (docs/sim-output.md).
+file(GLOB DZ_SIM_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.cpp)
+add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES} ${DZ_SIM_LOOP_SOURCES} ${DZ_SIM_STUDY_SOURCES})
 target_include_directories(dz_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dz_sim PUBLIC dz_safety nlohmann_json::nlohmann_json PkgConfig::CCD)
+# FCL (Debian libfcl-dev) for `dz sim table2` only.
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+target_link_libraries(dz_sim PRIVATE PkgConfig::FCL)
 target_compile_options(dz_sim PRIVATE ${DZ_WARNINGS})
 file(GLOB DZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dz/*.cpp)
 add_executable(dz ${DZ_CLI_SOURCES})
 target_link_libraries(dz PRIVATE dz_sim)
 target_compile_options(dz PRIVATE ${DZ_WARNINGS})
+# `dz demo` finds its default mocap clip and plot scripts in the source tree.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dz/demo_cmd.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap"
+             DZ_LOOP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+# Plot scripts of the studies (DZ_PLOTS_DIR in the environment overrides it at run time).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS DZ_PLOTS_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/studies/part3.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_PART3_MOCAP="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap/cmu_131_01_start_walk_stop.bvh")

@@ -34,5 +34,10 @@ int run_zone(const std::vector<std::string>& argv);
 int run_check(const std::vector<std::string>& argv);
 const char* vectors_usage();
 int run_vectors(const std::vector<std::string>& argv);
+const char* demo_usage();
+int run_demo(const std::vector<std::string>& argv);
+// dz sim <study> | dz sim merge (sim_cmd.cpp, docs/sim-output.md)
+const char* sim_usage();
+int run_sim(const std::vector<std::string>& argv);
 
 }  // namespace dz::cli
