@@ -85,7 +85,8 @@ inline SelftestResult run_known_answer_tests() {
   SearchConfig<S> sc;
   sc.tolerance = S(kat::kSearchTol);
   sc.compute_separation = false;
-  const DeltaResult<S> d = delta_search(chain, q, qd, set, params, sc);
+  static SearchWorkspace ws;  // static storage, SELFTEST only
+  const DeltaResult<S> d = delta_search(chain, q, qd, set, params, sc, ws);
   if (d.status != Status::Ok || !(std::fabs(d.delta - S(kat::kDelta)) <= S(kat::kDeltaTol)))
     return SelftestResult::KatDelta;
   static SphereCover<S> cover;

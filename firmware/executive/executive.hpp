@@ -181,7 +181,7 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
   sc.tolerance = cfg.search_tolerance;
   sc.compute_separation = false;
   sc.exact_per_link = false;
-  const DeltaResult<S> d1 = delta_search(cfg.chain, q, qd, fw.set, fw.params, sc);
+  const DeltaResult<S> d1 = delta_search(cfg.chain, q, qd, fw.set, fw.params, sc, fw.search_ws);
   fw.delta1 = d1.delta;
   if (d1.status != Status::Ok) {
     raise(present, StopCause::CoreError);

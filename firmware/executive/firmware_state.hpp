@@ -11,6 +11,7 @@
 #include "firmware/monitors/sequence.hpp"
 #include "firmware/protocol/reject.hpp"
 #include "firmware/state/state_machine.hpp"
+#include "safety/search/search_workspace.hpp"
 
 namespace dz::fw {
 
@@ -63,6 +64,7 @@ struct FwState {
   std::uint32_t last_present{0};
   // Computation.
   ObstacleSet<S> set{};
+  SearchWorkspace search_ws;  // channel 1's scratch (search_workspace.hpp): static, not on the stack
   SphereCover<S> cover{};
   SphereCover<S> cover_actual{};
   SphereCover<S> cover_pruned{};  // channel 2's scratch (prune.hpp)
