@@ -41,7 +41,7 @@ for preset in host-release host-asan; do
 done
 # Fuzz smoke run (docs/fuzzing.md): builds the `fuzz` preset (7 libFuzzer targets of the protocol
 # decoders, clang++ with ASan + UBSan) and runs each for DZ_FUZZ_SECONDS (default 20) from its
-# committed seed corpus. Adds about 40 s of build and 7 x 20 s = 140 s of run on 2 cores.
+# committed seed corpus, two at a time on 2 cores. Adds about 40 s of build and 4 x 20 s = 80 s of run.
 phase "fuzz configure" cmake --preset fuzz
 phase "fuzz build" cmake --build --preset fuzz -j"$jobs"
 phase "fuzz run" bash tests/fuzz/run.sh --no-build "${DZ_FUZZ_SECONDS:-20}"

@@ -19,14 +19,35 @@ if [ "$build" = 1 ]; then
   cmake --build --preset fuzz -j"${JOBS:-2}"
 fi
 mkdir -p build/fuzz/artifacts
-status=0
-for t in "${targets[@]}"; do
-  work="build/fuzz/corpus/$t"
+# Each target runs single-threaded; FUZZ_PARALLEL of them at a time (default: the core count), so
+# the wall time is about ceil(7 / cores) x SECONDS. The verdict of each is printed in target order.
+parallel_n="${FUZZ_PARALLEL:-$(nproc)}"
+run_one() {
+  local t="$1" work="build/fuzz/corpus/$1" log="build/fuzz/$1.log"
   mkdir -p "$work"
-  log="build/fuzz/$t.log"
   if build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 \
        -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$t-" \
        "$work" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
+    echo ok >"build/fuzz/$t.verdict"
+  else
+    echo failed >"build/fuzz/$t.verdict"
+  fi
+}
+running=0
+for t in "${targets[@]}"; do  # bound: the 7 targets (or those named)
+  rm -f "build/fuzz/$t.verdict"
+  run_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$parallel_n" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+status=0
+for t in "${targets[@]}"; do
+  log="build/fuzz/$t.log"
+  if [ "$(cat "build/fuzz/$t.verdict" 2>/dev/null)" = ok ]; then
     runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')
     cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 || true)
     echo "fuzz $t: OK, $runs inputs in $seconds s ($cov)"
