@@ -20,6 +20,8 @@ Study make_part1(const Json& config);
 Study make_part2(const Json& config);
 Study make_table3(const Json& config);
 Study make_table2(const Json& config);
+Study make_experiments(const Json& config);  // sim/studies/experiments.cpp (Section V.B)
+Study make_part3(const Json& config);        // sim/studies/part3.cpp (Section IV.C)
 
 // Statistics of a sample (summary.json "mean", "std", ... ; NaN-free input).
 struct Stats {
