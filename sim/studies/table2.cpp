@@ -14,6 +14,7 @@
 // (seed, run) (the answers are), so a merge of table2 shards is not byte-identical in them.
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -206,7 +207,7 @@ void finalize_table2(const CampaignData& d, const std::string& dir, bool plots) 
   md += "| method | paper (us) | ours mean +- std (us) | median | ratio to FCL GJK hull (same run) | collisions |\n|---|---|---|---|---|---|\n";
   for (int m = 0; m < kMethods; ++m) {
     std::string paper = "-";
-    double pm = NAN, ps = NAN;
+    double pm = std::numeric_limits<double>::quiet_NaN(), ps = pm;
     if (m == 4) { pm = kPaperGjkHull[0]; ps = kPaperGjkHull[1]; }
     if (m == 5) { pm = kPaperObb[0]; ps = kPaperObb[1]; }
     if (m >= 4) paper = fixed(pm, 0) + " +- " + fixed(ps, 0) + (m == 5 ? " (OBB)" : "");

@@ -1,5 +1,5 @@
 // Small versions of the studies (the full sizes are documented commands, docs/reproduction.md):
-//   part1 (20 runs): zero referee violations for p and pa (delta_p <= delta* at every control
+//   part1 (20 runs, 8 under ASan): zero referee violations for p and pa (delta_p <= delta* at every control
 //          step), none for Z (eq. 8 is a sufficient condition), no timeouts, T_p <= T_Z on average;
 //   part2 (20 states): mu_p <= mu_Z in every state with the same QMC points (DZ_p in DZ_Z), the
 //          zone test agrees with the core's referee, analytic and QMC volumes agree;
@@ -14,8 +14,22 @@
 
 #include "sim/studies/studies.hpp"
 
+// The sanitizer build (CI's host-asan) runs part1 ~10x slower: fewer runs there, same asserts.
+#if defined(__SANITIZE_ADDRESS__)
+#define DZ_STUDIES_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DZ_STUDIES_SANITIZED 1
+#endif
+#endif
+#ifndef DZ_STUDIES_SANITIZED
+#define DZ_STUDIES_SANITIZED 0
+#endif
+
 namespace dz::sim {
 namespace {
+
+constexpr long kPart1Runs = DZ_STUDIES_SANITIZED ? 8 : 20;
 
 namespace fs = std::filesystem;
 
@@ -46,8 +60,8 @@ Json run(const std::string& study, const Json& config, long runs, Out& out) {
 
 TEST(Studies, Part1SmallHasNoViolationsForOurMethods) {
   Out out("part1");
-  const Json s = run("part1", Json::object(), 20, out);
-  ASSERT_EQ(s["runs"], 20);
+  const Json s = run("part1", Json::object(), kPart1Runs, out);
+  ASSERT_EQ(s["runs"], kPart1Runs);
   for (const char* m : {"p", "pa", "Z"}) {
     EXPECT_EQ(s["methods"][m]["violations"], 0) << m;
     EXPECT_LE(s["methods"][m]["max_delta_above_referee"].get<double>(), 1e-9) << m;
