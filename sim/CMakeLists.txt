@@ -28,3 +28,7 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.cpp APPEND PRO
              COMPILE_DEFINITIONS DZ_PLOTS_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/studies/part3.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              DZ_PART3_MOCAP="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap/cmu_131_01_start_walk_stop.bvh")
+# dzfw: the firmware as a host process, and the emulators' link layer (docs/firmware.md "dzfw").
+add_executable(dzfw ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/config_file.cpp)
+target_link_libraries(dzfw PRIVATE dz_firmware dz_hal_host)
+target_compile_options(dzfw PRIVATE ${DZ_WARNINGS})
