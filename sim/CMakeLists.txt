@@ -32,3 +32,8 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/studies/part3.cpp APPEND PROPERT
 add_executable(dzfw ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/config_file.cpp)
 target_link_libraries(dzfw PRIVATE dz_firmware dz_hal_host)
 target_compile_options(dzfw PRIVATE ${DZ_WARNINGS})
+file(GLOB DZ_EMU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/emu/*.cpp)
+target_sources(dz PRIVATE ${DZ_EMU_SOURCES})
+target_link_libraries(dz PRIVATE dz_firmware dz_hal_host)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")

@@ -39,5 +39,10 @@ int run_demo(const std::vector<std::string>& argv);
 // dz sim <study> | dz sim merge (sim_cmd.cpp, docs/sim-output.md)
 const char* sim_usage();
 int run_sim(const std::vector<std::string>& argv);
+// dz robot-emu / dz vision-emu (robot_emu_cmd.cpp, vision_emu_cmd.cpp, docs/firmware.md)
+const char* robot_emu_usage();
+int run_robot_emu(const std::vector<std::string>& argv);
+const char* vision_emu_usage();
+int run_vision_emu(const std::vector<std::string>& argv);
 
 }  // namespace dz::cli

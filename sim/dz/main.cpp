@@ -44,6 +44,8 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "vectors") return dz::cli::run_vectors(rest);
   if (cmd == "demo") return dz::cli::run_demo(rest);
   if (cmd == "sim") return dz::cli::run_sim(rest);
+  if (cmd == "robot-emu") return dz::cli::run_robot_emu(rest);
+  if (cmd == "vision-emu") return dz::cli::run_vision_emu(rest);
   std::fprintf(stderr, "dz: error: unknown command '%s' (see dz --help)\n", cmd.c_str());
   return dz::cli::kExitUsage;
 }

@@ -2,6 +2,9 @@
 // "dzfw"). Robot link and vision link from transport specs, the configuration from a file, the
 // 2 ms period kept with absolute deadlines on CLOCK_MONOTONIC, one log line per state change,
 // a final diagnostics summary on SIGINT/SIGTERM or at --max-seconds. Host only.
+#include <sys/mman.h>
+#include <time.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +34,9 @@ const char* kUsage =
     "  --config FILE   key = value configuration (docs/firmware.md); default: the shipped table\n"
     "  --max-seconds S stop after S seconds (default 0 = until SIGINT/SIGTERM)\n"
     "  --cell N        connection IDs of cell N (docs/protocol.md 3.2), default 1\n"
+    "  --epoch-us T    log times relative to CLOCK_MONOTONIC T us (the emulators' scenario time)\n"
+    "  --robot-delay-us U, --vision-delay-us U\n"
+    "                  black-channel delay-growth bounds (docs/protocol.md 8.1: 1000, 20000)\n"
     "exit: 0 clean stop, 1 runtime failure, 2 usage or configuration error\n";
 
 const char* state_name(dz::fw::SafetyState s) {
@@ -74,6 +80,12 @@ dz::fw::CycleInputs<float> g_in;
 dz::proto::HumanFramePdu g_frame;
 std::uint8_t g_rx[dz::proto::kMaxPduBytes];
 
+std::uint64_t thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,6 +93,8 @@ int main(int argc, char** argv) {
   std::string robot_spec, vision_spec, config_path;
   double max_seconds = 0;
   unsigned cell = 1;
+  std::uint64_t epoch_us = 0;  // log time base (CLOCK_MONOTONIC us); 0: dzfw's start
+  std::uint32_t robot_delay_us = 1000, vision_delay_us = 20000;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto val = [&]() -> std::string {
@@ -94,6 +108,9 @@ int main(int argc, char** argv) {
     else if (a == "--vision") vision_spec = val();
     else if (a == "--config") config_path = val();
     else if (a == "--max-seconds") max_seconds = std::atof(val().c_str());
+    else if (a == "--robot-delay-us") robot_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
+    else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
+    else if (a == "--epoch-us") epoch_us = std::strtoull(val().c_str(), nullptr, 10);
     else if (a == "--cell") cell = static_cast<unsigned>(std::atoi(val().c_str()));
     else if (a == "--help" || a == "-h") { std::fputs(kUsage, stdout); return 0; }
     else { std::fprintf(stderr, "dzfw: unknown option '%s'\n%s", a.c_str(), kUsage); return 2; }
@@ -113,6 +130,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dzfw: %s\n", err.c_str());
     return 2;
   }
+  // No page faults inside the cycle once running (best effort: needs RLIMIT_MEMLOCK).
+  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -123,14 +142,14 @@ int main(int argc, char** argv) {
   rc.type = proto::PduType::RobotState;
   rc.watchdog_us = static_cast<std::uint32_t>(cfg.robot_watchdog_us);
   rc.max_sequence_gap = cfg.max_robot_gap;
-  rc.max_delay_growth_us = 1000;
+  rc.max_delay_growth_us = robot_delay_us;
   rc.clock_drift_ppm = 200;
   bc::LinkConfig vc;
   vc.connection_id = static_cast<std::uint16_t>(0x0300 + c16);
   vc.type = proto::PduType::HumanFrame;
   vc.watchdog_us = static_cast<std::uint32_t>(cfg.vision_max_age_us);
   vc.max_sequence_gap = cfg.max_vision_gap;
-  vc.max_delay_growth_us = 20000;
+  vc.max_delay_growth_us = vision_delay_us;
   vc.clock_drift_ppm = 200;
   bc::LinkRx robot_rx(rc), vision_rx(vc);
 
@@ -138,13 +157,14 @@ int main(int argc, char** argv) {
   hal::MonotonicTime t;
   if (clock.now(t) != hal::Status::Ok) return 1;
   const std::uint64_t t0 = t.us;
+  const double tlog0 = epoch_us != 0 ? double(epoch_us) : double(t0);
   const std::uint16_t session = static_cast<std::uint16_t>((t0 ^ (t0 >> 16)) % 0xFFFE + 1);
   bc::LinkTx cmd_tx{static_cast<std::uint16_t>(0x0200 + c16), session, 1};
   bc::LinkTx diag_tx{static_cast<std::uint16_t>(0x0400 + c16), session, 1};
-  std::printf("dzfw: start robot=%s vision=%s config=%s crc=0x%08x period_us=%llu budget_us=%llu\n",
+  std::printf("dzfw: start robot=%s vision=%s config=%s crc=0x%08x period_us=%llu budget_us=%llu mlock=%d\n",
               robot_spec.c_str(), vision_spec.c_str(), config_path.empty() ? "(default)" : config_path.c_str(),
               cfg.crc, static_cast<unsigned long long>(cfg.period_us),
-              static_cast<unsigned long long>(cfg.cycle_budget_us));
+              static_cast<unsigned long long>(cfg.cycle_budget_us), locked ? 1 : 0);
 
   fw::Micros last_cycle_us = 0, robot_time = 0;
   std::uint64_t deadline = t0, late = 0, worst_wake_late = 0, send_errors = 0;
@@ -155,6 +175,7 @@ int main(int argc, char** argv) {
   while (!g_stop) {
     if (clock.now(t) != hal::Status::Ok) { std::fprintf(stderr, "dzfw: clock fault\n"); return 1; }
     const std::uint64_t now = t.us;
+    const std::uint64_t cpu0 = thread_cpu_us();
     if (end_us != 0 && now >= end_us) break;
     if (now > deadline) worst_wake_late = std::max<std::uint64_t>(worst_wake_late, now - deadline);
     // 1-2: poll and decode the links through the black channel.
@@ -199,16 +220,19 @@ int main(int argc, char** argv) {
     }
     if (out.state != state || (out.state == fw::SafetyState::ProtectiveStop && out.causes != causes)) {
       std::printf("t=%.3f state %s -> %s causes=%s code=0x%04x fault=%s delta=%.4f\n",
-                  double(now - t0) * 1e-6, state_name(state), state_name(out.state),
+                  (double(now) - tlog0) * 1e-6, state_name(state), state_name(out.state),
                   causes_text(out.causes).c_str(), out.cmd.diag_code,
                   kFaultNames[static_cast<std::size_t>(out.fault) % fw::kFaultCauseCount],
                   double(out.cmd.delta));
       state = out.state;
       causes = out.causes;
     }
-    // The cycle's duration (wake-up to sent), judged by the next step() against the budget.
+    // The cycle's duration (receive to sent), judged by the next step() against the budget: its
+    // CPU time, because on a shared host the wall time also holds other processes' time slices
+    // that the target's dedicated core does not have; the wall-clock lateness is reported apart
+    // (missed_periods, worst_wake_late_us).
+    last_cycle_us = thread_cpu_us() - cpu0;
     if (clock.now(t) != hal::Status::Ok) return 1;
-    last_cycle_us = t.us - now;
     // Absolute deadlines: the next period boundary; missed boundaries are counted, not queued.
     deadline += cfg.period_us;
     if (t.us > deadline) {

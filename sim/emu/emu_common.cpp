@@ -1,0 +1,88 @@
+#include "sim/emu/emu_common.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "hal/host/posix_clock.hpp"
+
+#ifndef DZ_MOCAP_DIR
+#define DZ_MOCAP_DIR "sim/data/mocap"
+#endif
+
+namespace dz::emu {
+
+volatile std::sig_atomic_t g_emu_stop = 0;
+namespace {
+void on_signal(int) { g_emu_stop = 1; }
+double num(const cli::Args& a, const std::string& k, double fallback, double lo, double hi) {
+  if (!a.has(k)) return fallback;
+  const std::string v = a.get(k, "");
+  char* e = nullptr;
+  const double x = std::strtod(v.c_str(), &e);
+  if (v.empty() || *e != '\0' || !(x >= lo && x <= hi))
+    throw cli::UsageError("option '--" + k + "': expected a number in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got '" + v + "'");
+  return x;
+}
+std::vector<std::string> all(const cli::Args& a, const std::string& k) {
+  std::vector<std::string> v;
+  for (const auto& kv : a.options)
+    if (kv.first == k) v.push_back(kv.second);
+  return v;
+}
+}  // namespace
+
+std::vector<std::string> common_valued() {
+  return {"max-seconds", "epoch-us", "cell", "fault", "fault-at", "fault-for", "bvh"};
+}
+
+void parse_common(const cli::Args& a, EmuCommon& c, const std::function<bool(FaultKind)>& allowed) {
+  c.max_seconds = num(a, "max-seconds", 0, 0, 86400);
+  c.epoch_us = static_cast<std::uint64_t>(num(a, "epoch-us", 0, 0, 1.8e19));
+  if (c.epoch_us == 0) c.epoch_us = mono_us();
+  c.cell = static_cast<unsigned>(num(a, "cell", 1, 1, 255));
+  c.bvh = a.get("bvh", std::string(DZ_MOCAP_DIR) + "/cmu_131_01_start_walk_stop.bvh");
+  std::string err;
+  if (!make_fault_plan(all(a, "fault"), all(a, "fault-at"), all(a, "fault-for"), allowed, c.faults, err))
+    throw cli::UsageError(err);
+}
+
+sim::DemoScenario load_scenario(const EmuCommon& c) {
+  sim::DemoOptions o;
+  o.bvh_path = c.bvh;
+  return sim::make_demo_scenario(o);
+}
+
+std::uint64_t mono_us() {
+  static hal::host::PosixMonotonicClock clock;
+  hal::MonotonicTime t;
+  if (clock.now(t) != hal::Status::Ok) std::abort();  // host tool: a broken clock ends the run
+  return t.us;
+}
+
+void log_fault_edges(const FaultPlan& plan, double t, const FaultWindow*& last) {
+  const FaultWindow* now = nullptr;
+  for (const auto& w : plan.windows)
+    if (w.active(t)) now = &w;
+  if (now == last) return;
+  if (last) std::printf("t=%.4f fault %s end\n", t, fault_name(last->kind));
+  if (now) std::printf("t=%.4f fault %s begin\n", t, fault_name(now->kind));
+  last = now;
+}
+
+void wait_next_period(std::uint64_t& deadline, std::uint64_t period_us) {
+  deadline += period_us;
+  const std::uint64_t after = mono_us();
+  if (after > deadline) deadline += ((after - deadline) / period_us + 1) * period_us;
+  sleep_until_us(deadline);
+}
+
+void sleep_until_us(std::uint64_t t) { (void)hal::host::sleep_until(hal::MonotonicTime{t}); }
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+}  // namespace dz::emu
