@@ -96,6 +96,7 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
     ++c.vision_rejects[in.vision.reject_reason < kRejectReasonSlots ? in.vision.reject_reason : kRejectReasonSlots - 1];
   if (in.robot.rx == RxVerdict::Accepted) {
     ++c.robot_rejects[0];
+    if (in.robot.resync) fw.robot_seq.reset();  // a black-channel resync restarts continuity
     const SeqVerdict sv = fw.robot_seq.accept(in.robot.seq, cfg.max_robot_gap);
     if (sv == SeqVerdict::Gap || sv == SeqVerdict::NotIncreasing) raise(present, StopCause::SequenceGap);
     if (sv != SeqVerdict::NotIncreasing) {
@@ -126,6 +127,7 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
   c.robot_lost = fw.robot_seq.lost;
   if (in.vision.rx == RxVerdict::Accepted) {
     ++c.vision_rejects[0];
+    if (in.vision.resync) fw.vision_seq.reset();
     const SeqVerdict sv = fw.vision_seq.accept(in.vision.seq, cfg.max_vision_gap);
     if (sv == SeqVerdict::Gap || sv == SeqVerdict::NotIncreasing) raise(present, StopCause::SequenceGap);
     if (sv != SeqVerdict::NotIncreasing) {

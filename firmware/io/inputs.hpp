@@ -54,6 +54,8 @@ struct HumanFrameIn {
   RxVerdict rx{RxVerdict::None};
   std::uint8_t reject_reason{0};  // receiver's reason code when rx == Rejected
   std::uint32_t seq{0};
+  bool resync{false};             // the receiver resynchronised on this PDU (after its watchdog
+                                  // or a new session): sequence continuity restarts here
   Micros latency_us{0};           // capture-to-send latency reported by the vision unit
   SensorStatus status{SensorStatus::Blind};
   std::size_t n_shapes{0};
@@ -67,6 +69,7 @@ struct RobotStateIn {
   RxVerdict rx{RxVerdict::None};
   std::uint8_t reject_reason{0};
   std::uint32_t seq{0};
+  bool resync{false};    // as HumanFrameIn::resync
   std::size_t n_joints{0};
   S q[kMaxJoints]{};     // rad
   S qd_n[kMaxJoints]{};  // rad/s at delta = 1

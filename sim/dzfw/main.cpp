@@ -140,14 +140,16 @@ int main(int argc, char** argv) {
   bc::LinkConfig rc;  // docs/protocol.md 8.1
   rc.connection_id = static_cast<std::uint16_t>(0x0100 + c16);
   rc.type = proto::PduType::RobotState;
-  rc.watchdog_us = static_cast<std::uint32_t>(cfg.robot_watchdog_us);
+  // The receivers' watchdogs are one period longer than the executive's: a black-channel resync
+  // (a new session after the watchdog, docs/protocol.md 8.2) always follows a protective stop.
+  rc.watchdog_us = static_cast<std::uint32_t>(cfg.robot_watchdog_us + cfg.period_us);
   rc.max_sequence_gap = cfg.max_robot_gap;
   rc.max_delay_growth_us = robot_delay_us;
   rc.clock_drift_ppm = 200;
   bc::LinkConfig vc;
   vc.connection_id = static_cast<std::uint16_t>(0x0300 + c16);
   vc.type = proto::PduType::HumanFrame;
-  vc.watchdog_us = static_cast<std::uint32_t>(cfg.vision_max_age_us);
+  vc.watchdog_us = static_cast<std::uint32_t>(cfg.vision_max_age_us + cfg.period_us);
   vc.max_sequence_gap = cfg.max_vision_gap;
   vc.max_delay_growth_us = vision_delay_us;
   vc.clock_drift_ppm = 200;
@@ -175,7 +177,6 @@ int main(int argc, char** argv) {
   while (!g_stop) {
     if (clock.now(t) != hal::Status::Ok) { std::fprintf(stderr, "dzfw: clock fault\n"); return 1; }
     const std::uint64_t now = t.us;
-    const std::uint64_t cpu0 = thread_cpu_us();
     if (end_us != 0 && now >= end_us) break;
     if (now > deadline) worst_wake_late = std::max<std::uint64_t>(worst_wake_late, now - deadline);
     // 1-2: poll and decode the links through the black channel.
@@ -186,11 +187,16 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 16 && robot.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 16 PDUs
       proto::Header h;
       proto::RobotStatePdu p;
+      robot_rx.poll(now);
+      const bool resync = robot_rx.state != bc::LinkState::Alive;
       const proto::Reject r = bc::receive(robot_rx, g_rx, n, now, h, p);
       fw::RobotStateIn<float> ri;
       if (r == proto::Reject::None) {
         robot_time = robot_time == 0 ? h.timestamp_us : fw::unwrap_us(robot_time, h.timestamp_us);
-        if (fw::robot_from_wire(p, h.sequence, robot_time, ri) == proto::Reject::None) g_in.robot = ri;
+        if (fw::robot_from_wire(p, h.sequence, robot_time, ri) == proto::Reject::None) {
+          ri.resync = resync || g_in.robot.resync;
+          g_in.robot = ri;
+        }
       } else if (g_in.robot.rx != fw::RxVerdict::Accepted) {
         g_in.robot.rx = fw::RxVerdict::Rejected;
         g_in.robot.reject_reason = static_cast<std::uint8_t>(r);
@@ -198,15 +204,24 @@ int main(int argc, char** argv) {
     }
     for (int k = 0; k < 4 && vision.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 4 frames
       proto::Header h;
+      vision_rx.poll(now);
+      const bool resync = vision_rx.state != bc::LinkState::Alive;
       const proto::Reject r = bc::receive(vision_rx, g_rx, n, now, h, g_frame);
       const proto::Reject m = r == proto::Reject::None ? fw::vision_from_wire(g_frame, h.sequence, g_in.vision) : r;
+      if (m == proto::Reject::None) g_in.vision.resync = resync;
       if (m != proto::Reject::None && g_in.vision.rx != fw::RxVerdict::Accepted) {
         g_in.vision.rx = fw::RxVerdict::Rejected;
         g_in.vision.reject_reason = static_cast<std::uint8_t>(m);
       }
     }
     // 3-6: the executive.
+    const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);
+    // step()'s duration, judged by the next step() against the budget: its CPU time, because on
+    // a shared host the wall time also holds other processes' time slices (and the loopback
+    // network's softirq work lands on the sending thread) that the target's dedicated core does
+    // not have; the wall-clock lateness is reported apart (missed_periods, worst_wake_late_us).
+    last_cycle_us = thread_cpu_us() - cpu0;
     ++cycles;
     // 7: encode and send.
     std::uint8_t buf[proto::kDiagnosticsPduBytes];
@@ -227,11 +242,6 @@ int main(int argc, char** argv) {
       state = out.state;
       causes = out.causes;
     }
-    // The cycle's duration (receive to sent), judged by the next step() against the budget: its
-    // CPU time, because on a shared host the wall time also holds other processes' time slices
-    // that the target's dedicated core does not have; the wall-clock lateness is reported apart
-    // (missed_periods, worst_wake_late_us).
-    last_cycle_us = thread_cpu_us() - cpu0;
     if (clock.now(t) != hal::Status::Ok) return 1;
     // Absolute deadlines: the next period boundary; missed boundaries are counted, not queued.
     deadline += cfg.period_us;

@@ -39,6 +39,7 @@ struct Harness {
   double q_offset0{0};         // added to joint 0 (limit injection)
   Micros last_cycle_us{200};
   std::uint32_t robot_seq_skip{0};
+  bool robot_resync{false};  // the next accepted RobotState is a black-channel resync
   bool bad_shape{false}, plate{false};
   bool reverse{false};  // the robot runs its path backwards while reporting the forward q̇ₙ
   double min_delta{1}, sum_delta{0};
@@ -112,6 +113,8 @@ struct Harness {
     } else if (!robot_silent) {
       in.robot.rx = RxVerdict::Accepted;
       in.robot.seq = robot_seq;
+      in.robot.resync = robot_resync;  // one cycle only
+      robot_resync = false;
       robot_seq += 1 + robot_seq_skip;
       robot_seq_skip = 0;
       in.robot.n_joints = 6;

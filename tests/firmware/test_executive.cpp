@@ -166,6 +166,32 @@ const FaultCase kFaults[] = {
 INSTANTIATE_TEST_SUITE_P(Inject, FwFault, ::testing::ValuesIn(kFaults),
                          [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
 
+// A foreign sender took the robot link over after its watchdog (the receiver resynchronised on
+// its session, sequence numbers 10^5 ahead); when the genuine controller is back the receiver
+// resynchronises again. Continuity restarts at each resync: the system recovers after the hold
+// time instead of refusing the genuine stream as "not increasing" for 10^5 PDUs (found by the
+// system test fault-foreign, tests/system).
+TEST(FwExecutiveFault, SequenceContinuityRestartsAtABlackChannelResync) {
+  for (const bool flagged : {true, false}) {
+    H h;
+    ASSERT_GT(h.start(), 0);
+    for (int k = 0; k < 100; ++k) h.cycle();
+    h.robot_seq += 100000;  // the foreign sender
+    h.robot_resync = flagged;
+    for (int k = 0; k < 50; ++k) h.cycle();
+    h.robot_seq -= 100000 + 50;  // the genuine controller again
+    h.robot_resync = flagged;
+    h.cycle();
+    const int n = h.until([&] { return h.out.state == SafetyState::Run; }, 2000);
+    if (flagged) {
+      EXPECT_GT(n, 0);
+      EXPECT_LE(n, 1000 / 2 + 10);  // hold of sequence_gap / watchdog causes (<= 1 s) + a few cycles
+    } else {
+      EXPECT_EQ(n, -1);  // without the resync flag the genuine stream stays refused (safe: stopped)
+    }
+  }
+}
+
 TEST(FwExecutiveFault, RobotIgnoringTheStopTripsThenEscalatesToALatchedFault) {
   H h;
   ASSERT_GT(h.start(), 0);

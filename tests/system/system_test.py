@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""System tests of issue 10 (docs/firmware.md "System tests"): dzfw, dz robot-emu and
+dz vision-emu as three processes on 127.0.0.1 with ports picked free.
+
+  system_test.py DZFW DZ CONFIG [--only clean|faults] [--clean-seconds S] [--keep DIR]
+
+1. Clean closed loop, once over UDP and once over CAN over UDP (cannelloni) for the robot link,
+   concurrently, S seconds of scenario time (default 22): zero referee violations, zero cycle
+   overruns, the robot moved, no stop for a link or monitor cause (only human_in_zone / startup).
+2. Each fault in turn (batches run concurrently): detected (cause + code in dzfw's log, the
+   reject reason in its summary), a stop request reaching the robot emulator within the bound,
+   and recovery (delta > 0 again) after the fault clears.
+Every process is bounded (--max-seconds, and killed by this script on any failure)."""
+import os, re, socket, subprocess, sys, tempfile, time
+
+DZFW, DZ, CFG = sys.argv[1:4]
+args = sys.argv[4:]
+def opt(name, default):
+    return args[args.index(name) + 1] if name in args else default
+ONLY = opt("--only", "all")
+CLEAN_S = float(opt("--clean-seconds", "22"))
+KEEP = opt("--keep", None)
+OUT = KEEP or tempfile.mkdtemp(prefix="dz-system-")
+os.makedirs(OUT, exist_ok=True)
+failures = []
+
+def free_udp_ports(n):
+    socks, ports = [], []
+    for _ in range(n):
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        socks.append(s)
+        ports.append(s.getsockname()[1])
+    for s in socks:
+        s.close()
+    return ports
+
+class Triple:
+    """dzfw + robot-emu + vision-emu, all bounded by --max-seconds and a hard kill."""
+    def __init__(self, name, can, seconds, robot_faults=(), vision_faults=()):
+        self.name, self.seconds = name, seconds
+        p_fw_robot, p_emu_robot, p_fw_vision = free_udp_ports(3)
+        kind = "cannelloni" if can else "udp"
+        epoch = int(time.clock_gettime(time.CLOCK_MONOTONIC) * 1e6) + 400000
+        def faults(fs):
+            a = []
+            for k, at, ln in fs:
+                a += ["--fault", k, "--fault-at", str(at), "--fault-for", str(ln)]
+            return a
+        self.logs = {k: os.path.join(OUT, f"{name}.{k}.log") for k in ("fw", "robot", "vision")}
+        self.trace = os.path.join(OUT, f"{name}.robot.csv")
+        cmds = {
+            "fw": [DZFW, "--robot", f"{kind}:127.0.0.1:{p_fw_robot}>127.0.0.1:{p_emu_robot}",
+                   "--vision", f"udp:127.0.0.1:{p_fw_vision}", "--config", CFG,
+                   "--max-seconds", str(seconds + 0.4), "--epoch-us", str(epoch),
+                   "--robot-delay-us", "10000", "--vision-delay-us", "40000"],
+            "robot": [DZ, "robot-emu", "--link", f"{kind}:127.0.0.1:{p_emu_robot}>127.0.0.1:{p_fw_robot}",
+                      "--epoch-us", str(epoch), "--max-seconds", str(seconds + 0.4),
+                      "--trace", self.trace] + faults(robot_faults),
+            "vision": [DZ, "vision-emu", "--link", f"udp:127.0.0.1:0>127.0.0.1:{p_fw_vision}",
+                       "--epoch-us", str(epoch), "--max-seconds", str(seconds + 0.4)] + faults(vision_faults),
+        }
+        self.procs = {k: subprocess.Popen(c, stdout=open(self.logs[k], "w"), stderr=subprocess.STDOUT)
+                      for k, c in cmds.items()}
+
+    def wait(self):
+        deadline = time.monotonic() + self.seconds + 15
+        for k, p in self.procs.items():
+            try:
+                rc = p.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+                rc = "killed (did not stop by itself)"
+            if rc != 0:
+                failures.append(f"{self.name}: {k} exit {rc} (log {self.logs[k]})")
+        self.text = {k: open(v).read() for k, v in self.logs.items()}
+
+    def kill(self):
+        for p in self.procs.values():
+            if p.poll() is None:
+                p.kill()
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+    return cond
+
+def summary_value(text, key):
+    m = re.search(rf"\b{key}=([-0-9.]+)", text)
+    return float(m.group(1)) if m else None
+
+def robot_events(text):
+    """[(t, 'stop'|'run', code)] received by the robot emulator."""
+    return [(float(t), kind, code) for t, kind, code in
+            re.findall(r"t=([-0-9.]+) rx (stop|run) .*code=(0x[0-9a-f]+)", text)]
+
+# (name, link, kind, at, for, stop bound s, cause, code, reject reason in dzfw's summary)
+# Bounds: docs/firmware.md reaction table with the host configuration (robot watchdog 20 ms)
+# plus HOST s of scheduling allowance (processes on a shared 2-core machine wake up to ~20 ms
+# late, and a fault needs up to three of them: emulator, dzfw, emulator); vision: one frame
+# period more (the last good frame); delay: the 20 ms the growing delay needs to pass 10 ms.
+FAULT_AT, FAULT_FOR = 2.0, 0.5
+HOST = 0.100
+ROBOT_BOUND = 0.020 + 0.004 + HOST
+FAULTS = [
+    ("crc", "robot", "crc", ROBOT_BOUND, "robot_watchdog", "0x0502", "crc_mismatch"),
+    ("repeat", "robot", "repeat", ROBOT_BOUND, "robot_watchdog", "0x0502", "repeated"),
+    ("reorder", "robot", "reorder", ROBOT_BOUND, "robot_watchdog", "0x0502", "out_of_order"),
+    ("loss", "robot", "loss", ROBOT_BOUND, "robot_watchdog", "0x0502", None),
+    ("delay", "robot", "delay", ROBOT_BOUND + 0.020, "robot_watchdog", "0x0502", "delay"),
+    ("foreign", "robot", "foreign", ROBOT_BOUND, "robot_watchdog", "0x0502", "session_change"),
+    ("masquerade", "robot", "masquerade", ROBOT_BOUND, "robot_watchdog", "0x0502", "wrong_connection"),
+    ("misaddress", "robot", "misaddress", ROBOT_BOUND, "robot_watchdog", "0x0502", "wrong_connection"),
+    ("freeze", "robot", "freeze", ROBOT_BOUND, "robot_watchdog", "0x0502", None),
+    ("blind", "vision", "blind", 0.0334 + 0.004 + HOST, "sensor_blind", "0x0501", None),
+    ("stale", "vision", "stale", 0.084 + 0.0334 + HOST, "vision_stale", "0x0500", None),
+    ("vision-loss", "vision", "loss", 0.084 + 0.0334 + HOST, "vision_stale", "0x0500", None),
+]
+
+def run_clean():
+    ts = [Triple("clean-udp", False, CLEAN_S), Triple("clean-can", True, CLEAN_S)]
+    for t in ts:
+        t.wait()
+    for t in ts:
+        fw, robot = t.text["fw"], t.text["robot"]
+        check(summary_value(robot, "violations") == 0, f"{t.name}: referee violations: {robot[-400:]}")
+        check(summary_value(fw, "overruns") == 0, f"{t.name}: cycle overruns (dzfw log {t.logs['fw']})")
+        check((summary_value(robot, "tau") or 0) > 3.0, f"{t.name}: the robot did not move")
+        check(" -> RUN " in fw, f"{t.name}: dzfw never reached RUN")
+        bad = [c for c in re.findall(r"causes=([a-z_,]+)", fw) for c in c.split(",")
+               if c not in ("none", "human_in_zone", "vision_stale", "robot_watchdog")]
+        check(not bad, f"{t.name}: false trips {sorted(set(bad))}")
+        # Startup only: the links come up (before the first RUN), then no link cause.
+        after_run = fw.split(" -> RUN ", 1)[-1]
+        check("robot_watchdog" not in after_run and "vision_stale" not in after_run,
+              f"{t.name}: link stop in a clean run (host jitter?) {t.logs['fw']}")
+        print(f"{t.name}: violations={summary_value(robot, 'violations')} "
+              f"min_separation={summary_value(robot, 'min_separation')} tau={summary_value(robot, 'tau')} "
+              f"overruns={summary_value(fw, 'overruns')} missed_periods={summary_value(fw, 'missed_periods')} "
+              f"worst_wake_late_us={summary_value(fw, 'worst_wake_late_us')} "
+              f"worst_cycle_us={summary_value(fw, 'worst_cycle_us')}")
+
+def run_faults(batch=3):
+    results = []
+    for i in range(0, len(FAULTS), batch):
+        ts = []
+        for name, link, kind, bound, cause, code, reason in FAULTS[i:i + batch]:
+            f = [(kind, FAULT_AT, FAULT_FOR)]
+            ts.append((Triple(f"fault-{name}", False, 5.0,
+                              robot_faults=f if link == "robot" else (),
+                              vision_faults=f if link == "vision" else ()),
+                       name, bound, cause, code, reason))
+        # ignore-delta needs a stop to disobey: a vision blind window opens the stop.
+        if i == 0:
+            ts.append((Triple("fault-ignore-delta", False, 5.0,
+                              robot_faults=[("ignore-delta", FAULT_AT + 0.1, FAULT_FOR)],
+                              vision_faults=[("blind", FAULT_AT, FAULT_FOR)]),
+                       "ignore-delta", None, "robot_disobeys", "0x0504", None))
+        for t, *_ in ts:
+            t.wait()
+        results += ts
+    for t, name, bound, cause, code, reason in results:
+        fw, robot = t.text["fw"], t.text["robot"]
+        ev = robot_events(robot)
+        # Stop requests that begin inside the fault window (first one after the fault starts).
+        stops = [e for e in ev if e[1] == "stop" and FAULT_AT <= e[0] < FAULT_AT + FAULT_FOR + 0.5]
+        ok_stop = check(bool(stops), f"{name}: no stop request reached the robot emulator ({t.logs['robot']})")
+        react = stops[0][0] - FAULT_AT if ok_stop else None
+        if bound is not None and ok_stop:
+            check(react <= bound, f"{name}: stop after {react*1e3:.1f} ms > bound {bound*1e3:.1f} ms")
+        runs = [e for e in ev if e[1] == "run" and e[0] > FAULT_AT + FAULT_FOR]
+        recov = runs[0][0] - (FAULT_AT + FAULT_FOR) if runs else None
+        check(recov is not None and recov <= 2.5, f"{name}: no recovery within 2.5 s after the fault ({t.logs['fw']})")
+        check(re.search(rf"causes=[a-z_,]*{cause}", fw) is not None, f"{name}: cause {cause} not in dzfw's log")
+        check(code in fw, f"{name}: diagnostic code {code} not in dzfw's log")
+        if reason:
+            check(re.search(rf"robot accepted=.*rejects:.* {reason}=", fw) is not None,
+                  f"{name}: reject reason {reason} not in dzfw's summary")
+        check(summary_value(fw, "overruns") == 0, f"{name}: cycle overruns")
+        print(f"fault {name}: stop after {'-' if react is None else f'{react*1e3:.1f} ms'}"
+              f" (bound {'T_trip' if bound is None else f'{bound*1e3:.0f} ms'}), recovery "
+              f"{'-' if recov is None else f'{recov:.2f} s'} after clearing, cause {cause} {code}")
+
+t0 = time.monotonic()
+try:
+    if ONLY in ("all", "clean"):
+        run_clean()
+    if ONLY in ("all", "faults"):
+        run_faults()
+finally:
+    print(f"logs in {OUT}; {time.monotonic() - t0:.1f} s")
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
