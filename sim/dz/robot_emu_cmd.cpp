@@ -77,6 +77,7 @@ int run_robot_emu(const std::vector<std::string>& argv) {
               static_cast<unsigned long long>(c.epoch_us), c.faults.windows.size());
 
   proto::SpeedCommandPdu cmd;  // last accepted; none yet: stop
+  std::uint64_t model_steps = 0;  // plant steps taken (model time = start + 2 ms each)
   std::uint64_t cmd_rx_us = 0, steps = 0, violations = 0, contacts = 0, cmds = 0;
   bool have_cmd = false, last_stop = true;
   double min_sep = 1e9, frozen_q_t = 0;
@@ -117,7 +118,14 @@ int run_robot_emu(const std::vector<std::string>& argv) {
     double delta = cmd_fresh && cmd.stop_request == 0 ? double(cmd.delta) / proto::kDeltaOne : 0.0;
     if (c.faults.active(emu::FaultKind::IgnoreDelta, t)) delta = 1.0;
     const bool freeze = c.faults.active(emu::FaultKind::Freeze, t) != nullptr;
-    if (!freeze) plant.step(delta);
+    // The plant advances one step per elapsed period (a late wake-up catches up), so that its
+    // model time k * 2 ms, which timestamps q like a controller's sample clock, tracks real time.
+    const std::uint64_t due = (now - start) / 2000 + 1;
+    std::uint64_t catch_up = 0;
+    while (model_steps < due && catch_up++ < 50) {  // bound: 50 periods (100 ms) per wake-up
+      if (!freeze) plant.step(delta);
+      ++model_steps;
+    }
     const sim::PlantState& st = plant.state();
     // Referee on the ground truth (scenario time t, the human's true position then).
     const double tt = t < 0 ? 0 : t;
@@ -144,7 +152,7 @@ int run_robot_emu(const std::vector<std::string>& argv) {
         return kExitFailure;
       }
     }
-    std::uint32_t ts = static_cast<std::uint32_t>(now);
+    std::uint32_t ts = static_cast<std::uint32_t>(start + model_steps * 2000);
     if (freeze) {
       if (!was_frozen) { frozen = p; frozen_q_t = double(now); }
       p = frozen;
