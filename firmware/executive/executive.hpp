@@ -96,7 +96,12 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
     ++c.vision_rejects[in.vision.reject_reason < kRejectReasonSlots ? in.vision.reject_reason : kRejectReasonSlots - 1];
   if (in.robot.rx == RxVerdict::Accepted) {
     ++c.robot_rejects[0];
-    if (in.robot.resync) fw.robot_seq.reset();  // a black-channel resync restarts continuity
+    // A black-channel resync follows a link interruption (or another sender taking the link
+    // over): continuity restarts there, and the interruption is a robot-watchdog cause.
+    if (in.robot.resync) {
+      fw.robot_seq.reset();
+      raise(present, StopCause::RobotWatchdog);
+    }
     const SeqVerdict sv = fw.robot_seq.accept(in.robot.seq, cfg.max_robot_gap);
     if (sv == SeqVerdict::Gap || sv == SeqVerdict::NotIncreasing) raise(present, StopCause::SequenceGap);
     if (sv != SeqVerdict::NotIncreasing) {
@@ -127,7 +132,10 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
   c.robot_lost = fw.robot_seq.lost;
   if (in.vision.rx == RxVerdict::Accepted) {
     ++c.vision_rejects[0];
-    if (in.vision.resync) fw.vision_seq.reset();
+    if (in.vision.resync) {  // as for the robot link: a vision-stale cause
+      fw.vision_seq.reset();
+      raise(present, StopCause::VisionStale);
+    }
     const SeqVerdict sv = fw.vision_seq.accept(in.vision.seq, cfg.max_vision_gap);
     if (sv == SeqVerdict::Gap || sv == SeqVerdict::NotIncreasing) raise(present, StopCause::SequenceGap);
     if (sv != SeqVerdict::NotIncreasing) {

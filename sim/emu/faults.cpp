@@ -16,7 +16,7 @@ const Named kNames[] = {
     {"ignore-delta", FaultKind::IgnoreDelta}, {"freeze", FaultKind::Freeze},
     {"blind", FaultKind::Blind},       {"stale", FaultKind::Stale},
 };
-constexpr std::size_t kReorderBlock = 4;
+constexpr std::size_t kReorderBlock = 8;  // more than any configured sequence gap
 }  // namespace
 
 bool parse_fault_kind(const std::string& s, FaultKind& k) {

@@ -68,7 +68,7 @@ class FaultySender {
   const FaultPlan& plan_;
   std::uint16_t other_cell_, other_link_;
   std::vector<std::uint8_t> last_;                 // repetition: the PDU before the window
-  std::vector<std::vector<std::uint8_t>> reorder_;  // reordering: blocks of 4 sent reversed
+  std::vector<std::vector<std::uint8_t>> reorder_;  // reordering: blocks of 8 sent reversed
   std::deque<std::pair<std::uint64_t, std::vector<std::uint8_t>>> delayed_;
   double delay_start_{-1};
   std::uint64_t sent_{0}, altered_{0};
