@@ -129,7 +129,10 @@ def run_clean():
         check(summary_value(fw, "overruns") == 0, f"{t.name}: cycle overruns (dzfw log {t.logs['fw']})")
         check((summary_value(robot, "tau") or 0) > 3.0, f"{t.name}: the robot did not move")
         check(" -> RUN " in fw, f"{t.name}: dzfw never reached RUN")
-        causes = [c for cs in re.findall(r"causes=([a-z_,]+)", fw) for c in cs.split(",")]
+        # actual_zone counts as expected only beside human_in_zone (the human reached a link that
+        # was still moving when delta dropped: both say the human is close).
+        causes = [c for cs in re.findall(r"causes=([a-z_,]+)", fw) for c in cs.split(",")
+                  if not (c == "actual_zone" and "human_in_zone" in cs)]
         bad = sorted(set(c for c in causes if c not in (
             "none", "human_in_zone", "vision_stale", "robot_watchdog", "sequence_gap", "channels_disagree")))
         check(not bad, f"{t.name}: false trips {bad}")
