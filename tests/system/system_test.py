@@ -5,7 +5,7 @@ dz vision-emu as three processes on 127.0.0.1 with ports picked free.
   system_test.py DZFW DZ CONFIG [--only clean|faults] [--clean-seconds S] [--keep DIR]
 
 1. Clean closed loop, once over UDP and once over CAN over UDP (cannelloni) for the robot link,
-   concurrently, S seconds of scenario time (default 22): zero referee violations, zero cycle
+   concurrently, S seconds of scenario time (default 28: the human walks in, reaches, leaves): zero referee violations, zero cycle
    overruns, the robot moved, no stop for a link or monitor cause (only human_in_zone / startup).
 2. Each fault in turn (batches run concurrently): detected (cause + code in dzfw's log, the
    reject reason in its summary), a stop request reaching the robot emulator within the bound,
@@ -18,7 +18,7 @@ args = sys.argv[4:]
 def opt(name, default):
     return args[args.index(name) + 1] if name in args else default
 ONLY = opt("--only", "all")
-CLEAN_S = float(opt("--clean-seconds", "22"))
+CLEAN_S = float(opt("--clean-seconds", "28"))
 KEEP = opt("--keep", None)
 OUT = KEEP or tempfile.mkdtemp(prefix="dz-system-")
 os.makedirs(OUT, exist_ok=True)
@@ -101,6 +101,7 @@ def robot_events(text):
 # late, and a fault needs up to three of them: emulator, dzfw, emulator); vision: one frame
 # period more (the last good frame); delay: the 40 ms the growing delay needs to pass 20 ms.
 FAULT_AT, FAULT_FOR = 2.0, 0.5
+INPROCESS_FIRST_STOP, PROFILE_TOL = 5.945, 0.3  # s (dz demo --latency 0.02, demo_p.csv)
 LINK_STOPS_TOLERATED = 6  # log lines naming a link cause after the first RUN (clean runs)
 HOST = 0.100
 ROBOT_BOUND = 0.020 + 0.004 + HOST
@@ -142,12 +143,22 @@ def run_clean():
         after_run = fw.split(" -> RUN ", 1)[-1]
         link_stops = len(re.findall(r"causes=[a-z_,]*(?:robot_watchdog|vision_stale|sequence_gap)", after_run))
         check(link_stops <= LINK_STOPS_TOLERATED, f"{t.name}: {link_stops} link stops > {LINK_STOPS_TOLERATED}")
+        # The delta profile against the in-process simulator (`dz demo --latency 0.02`, controller
+        # p: first stop at 5.945 s when the human reaches in, running again at 20-23 s once the human
+        # has left): the first stop after 4 s within PROFILE_TOL, and the robot runs again after 20 s.
+        ev = robot_events(robot)
+        first = [e[0] for e in ev if e[1] == "stop" and e[0] > 4.0]
+        check(bool(first) and abs(first[0] - INPROCESS_FIRST_STOP) <= PROFILE_TOL,
+              f"{t.name}: first stop at {first[:1]} s, in-process {INPROCESS_FIRST_STOP} s (+-{PROFILE_TOL})")
+        if CLEAN_S >= 26:
+            check(any(e[1] == "run" and e[0] > 20.0 for e in ev), f"{t.name}: the robot did not resume after the human left")
         c2 = re.search(r"channel2 confirmed=(\d+) limited=(\d+) disagree=(\d+)", fw)
         print(f"{t.name}: violations={summary_value(robot, 'violations')} "
               f"min_separation={summary_value(robot, 'min_separation')} tau={summary_value(robot, 'tau')} "
               f"overruns={summary_value(fw, 'overruns')} missed_periods={summary_value(fw, 'missed_periods')} "
               f"worst_wake_late_us={summary_value(fw, 'worst_wake_late_us')} "
-              f"worst_cycle_us={summary_value(fw, 'worst_cycle_us')} link_stop_lines={link_stops} "
+              f"worst_cycle_us={summary_value(fw, 'worst_cycle_us')} first_stop={first[:1]} "
+              f"resumed={[e[0] for e in ev if e[1] == 'run' and e[0] > 20.0][:1]} link_stop_lines={link_stops} "
               f"channel2(confirmed,limited,disagree)={c2.groups() if c2 else None}")
 
 def run_faults(batch=3):
