@@ -2,7 +2,7 @@
 // support is the argmax of d.v over a vertex list) for the duration of one GJK run: the vertices
 // in structure-of-arrays layout, padded to whole SIMD blocks, so that every support call is one
 // branch-free vector pass (d.v for 2 doubles / 4 floats per operation, running maximum) plus a
-// search for the first vertex attaining the maximum. Built once per run (one pass over the
+// search for the first vertex attaining the maximum (exact vector ==). Built once per run (one pass over the
 // vertices); the shape's centre is taken as given.
 //
 // Exactness: d.v is evaluated as (d_x v_x + d_y v_y) + d_z v_z, the order of dot3() in
@@ -80,13 +80,19 @@ class PackedVertices {
     // padding lane equal to mx repeats vertex 0, which then attains mx at index 0 first.
     for (std::size_t b = 0; b < blocks_; ++b) {  // bound: kPadded / kBlock
       const S* tb = t + b * kBlock;
-      unsigned hit = 0;
-      for (std::size_t l = 0; l < kBlock; ++l) hit |= tb[l] == mx ? 1u : 0u;  // bound: kBlock
-      if (hit != 0)
+      const bool hit = vector_path ? block_hits_vector(tb, mx) : block_hits_scalar(tb, mx);
+      if (hit)
         for (std::size_t l = 0; l < kBlock; ++l)  // bound: kBlock
           if (tb[l] == mx) return b * kBlock + l < n_ ? b * kBlock + l : 0;
     }
     return 0;  // NaN maximum (non-finite d): vertex 0, as ConvexPolytope::support
+  }
+
+  // Does block tb[0..kBlock) hold mx? (exact ==, so both forms give the same answer)
+  static bool block_hits_scalar(const S* tb, S mx) {
+    unsigned hit = 0;
+    for (std::size_t l = 0; l < kBlock; ++l) hit |= tb[l] == mx ? 1u : 0u;  // bound: kBlock
+    return hit != 0;
   }
 
   // Scalar reference of the vector loop: kBlock independent running maxima.
@@ -130,6 +136,16 @@ class PackedVertices {
     for (std::size_t l = 0; l < kLanes; ++l) mx = m1[l] > mx ? m1[l] : mx;  // bound: kLanes
     return mx;
   }
+  // One vector compare per half block, lanes OR-ed as integers (no branch per lane).
+  static bool block_hits_vector(const S* tb, S mx) {
+    using VS = typename VecOf<S>::type;
+    VS M;
+    for (std::size_t l = 0; l < kLanes; ++l) M[l] = mx;  // bound: kLanes
+    const auto e = (load(tb) == M) | (load(tb + kLanes) == M);  // lanes: 0 or -1
+    auto any = e[0];
+    for (std::size_t l = 1; l < kLanes; ++l) any |= e[l];  // bound: kLanes
+    return any != 0;
+  }
   static typename VecOf<S>::type load(const S* p) {
     typename VecOf<S>::type v;
     __builtin_memcpy(&v, p, sizeof(v));
@@ -138,6 +154,7 @@ class PackedVertices {
   static void store(S* p, const typename VecOf<S>::type& v) { __builtin_memcpy(p, &v, sizeof(v)); }
 #else
   S max_vector(S dx, S dy, S dz, S* t) const { return max_scalar(dx, dy, dz, t); }
+  static bool block_hits_vector(const S* tb, S mx) { return block_hits_scalar(tb, mx); }
 #endif
 
   const Vec3<S>* src_;
