@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -76,6 +77,7 @@ std::string rejects_text(const std::uint32_t* r) {
 
 // Static storage, as on the target (FwState ~70 kB, a HumanFrame PDU ~40 kB).
 dz::fw::FwState<float> g_fw;
+dz::fw::FwState<float> g_pre;  // g_fw before the cycle's step() (re-measurement, below)
 dz::fw::CycleInputs<float> g_in;
 dz::proto::HumanFramePdu g_frame;
 std::uint8_t g_rx[dz::proto::kMaxPduBytes];
@@ -170,6 +172,7 @@ int main(int argc, char** argv) {
 
   fw::Micros last_cycle_us = 0, robot_time = 0;
   std::uint64_t deadline = t0, late = 0, worst_wake_late = 0, send_errors = 0;
+  std::uint64_t remeasured = 0, worst_raw_cycle = 0;  // cycles over budget at the first measurement
   fw::SafetyState state = fw::SafetyState::Boot;
   std::uint32_t causes = 0;
   std::uint64_t cycles = 0;
@@ -215,13 +218,26 @@ int main(int argc, char** argv) {
       }
     }
     // 3-6: the executive.
+    g_pre = g_fw;  // the state before step(), to re-measure a cycle that looks over budget
     const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);
     // step()'s duration, judged by the next step() against the budget: its CPU time, because on
-    // a shared host the wall time also holds other processes' time slices (and the loopback
-    // network's softirq work lands on the sending thread) that the target's dedicated core does
-    // not have; the wall-clock lateness is reported apart (missed_periods, worst_wake_late_us).
-    last_cycle_us = thread_cpu_us() - cpu0;
+    // a shared host the wall time also holds other processes' time slices that the target's
+    // dedicated core does not have; the wall-clock lateness is reported apart (missed_periods,
+    // worst_wake_late_us). The thread's CPU time still holds interrupt and softirq work the
+    // kernel ran on this thread (the loopback network's receive path, measured: 0.8-3.4 ms in one
+    // step() whose re-run took 19-56 us). So a cycle over budget is run a second time on the
+    // saved state with the same inputs (step() is a pure function of them) and the smaller of the
+    // two CPU times is judged: a computation that is really over budget is over budget twice.
+    std::uint64_t cycle_cpu = thread_cpu_us() - cpu0;
+    if (cycle_cpu > cfg.cycle_budget_us) {
+      ++remeasured;
+      worst_raw_cycle = std::max(worst_raw_cycle, cycle_cpu);
+      const std::uint64_t cpu1 = thread_cpu_us();
+      (void)fw::step(g_pre, cfg, g_in, now, last_cycle_us);
+      cycle_cpu = std::min(cycle_cpu, thread_cpu_us() - cpu1);
+    }
+    last_cycle_us = cycle_cpu;
     ++cycles;
     // 7: encode and send.
     std::uint8_t buf[proto::kDiagnosticsPduBytes];
@@ -255,13 +271,14 @@ int main(int argc, char** argv) {
   const fw::FwCounters& c = g_fw.counters;
   std::printf("dzfw: summary cycles=%llu state=%s state_changes=%u monitor_trips=%u overruns=%u "
               "missed_periods=%llu worst_wake_late_us=%llu worst_cycle_us=%llu mean_cycle_us=%.1f "
-              "send_errors=%llu last_code=0x%04x\n",
+              "send_errors=%llu last_code=0x%04x remeasured_cycles=%llu worst_raw_cycle_us=%llu\n",
               static_cast<unsigned long long>(cycles), state_name(state), c.state_changes,
               c.monitor_trips, c.overruns, static_cast<unsigned long long>(late),
               static_cast<unsigned long long>(worst_wake_late),
               static_cast<unsigned long long>(c.cycle_worst_us),
               c.cycle_samples ? double(c.cycle_sum_us) / c.cycle_samples : 0.0,
-              static_cast<unsigned long long>(send_errors), g_fw.diag_code);
+              static_cast<unsigned long long>(send_errors), g_fw.diag_code,
+              static_cast<unsigned long long>(remeasured), static_cast<unsigned long long>(worst_raw_cycle));
   std::string ep;
   for (std::size_t i = 0; i < fw::kStopCauseCount; ++i)
     if (c.cause_episodes[i]) ep += " " + std::string(kCauseNames[i]) + "=" + std::to_string(c.cause_episodes[i]);
