@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "firmware/channel2/channel2.hpp"
+#include "firmware/monitors/crc_rate.hpp"
 #include "firmware/monitors/obey.hpp"
 #include "firmware/monitors/vision_margin.hpp"
 #include "firmware/protocol/crc32c.hpp"
@@ -40,6 +41,10 @@ struct FwConfig {
   S standstill_tol{S(0.02)};             // rad/s: |qd_est| below this on every joint = at rest
   Micros stop_escalation_us{1500000};    // PROTECTIVE_STOP without standstill -> FAULT
   std::uint32_t diag_period_cycles{50};  // one Diagnostics every 100 ms
+  // CRC reject-rate monitor (docs/protocol.md 8.5): more than crc_reject_limit CRC rejects on one
+  // link within crc_window_us is a stop cause; 1 per hour keeps the residual rate below 1e-9/h.
+  std::uint32_t crc_reject_limit{1};
+  Micros crc_window_us{3600000000ull};
   std::uint32_t cap_shapes{kFwMaxHumanShapes};
   std::uint32_t cap_vertices{kFwMaxPolytopeVertices};
   std::uint32_t crc{0};                  // config_crc() of every field above
@@ -104,6 +109,7 @@ inline std::uint32_t config_crc(const FwConfig<S>& c) {
   for (std::size_t i = 0; i < kMaxJoints; ++i) a.f(c.obey_tol[i]);        // bound: kMaxJoints
   a.u32(c.obey_trip_cycles); a.u32(c.actual_zone_trip_cycles); a.f(c.standstill_tol);
   a.u64(c.stop_escalation_us); a.u32(c.diag_period_cycles);
+  a.u32(c.crc_reject_limit); a.u64(c.crc_window_us);
   a.u32(c.cap_shapes); a.u32(c.cap_vertices);
   return proto::crc32c_final(a.reg);
 }
@@ -150,6 +156,9 @@ inline Status validate_config(const FwConfig<S>& c, SafetyParams<S>& params_out)
   if (!(c.standstill_tol > S(0))) return Status::OutOfRange;
   if (c.stop_escalation_us < c.period_us || c.stop_escalation_us > 10000000) return Status::OutOfRange;
   if (c.diag_period_cycles < 1 || c.diag_period_cycles > 10000) return Status::OutOfRange;
+  if (c.crc_reject_limit > kMaxCrcRejectLimit || c.crc_window_us < 1000000 ||
+      c.crc_window_us > 86400000000ull)
+    return Status::OutOfRange;
   // The reaction-time hold of the obey monitor must fit its ring (kMaxHoldCycles).
   if (!(c.safety.braking.Tr <= S(kMaxHoldCycles - 1) * period)) return Status::OutOfRange;
   params_out = p;
@@ -169,7 +178,8 @@ inline FwConfig<S> default_config() {
   c.safety.control_period = S(0.002);
   // Hold times: 0.5 s for the vision causes and the zone, 1 s for robot-side causes.
   const Micros hold[kStopCauseCount] = {500000, 500000, 1000000, 500000, 1000000, 1000000,
-                                        1000000, 1000000, 500000, 1000000, 1000000};
+                                        1000000, 1000000, 500000, 1000000, 1000000, 1000000,
+                                        500000};
   for (std::size_t i = 0; i < kStopCauseCount; ++i) c.hold_us[i] = hold[i];  // bound: kStopCauseCount
   for (std::size_t i = 0; i < kMaxJoints; ++i) c.obey_tol[i] = S(0.05);       // bound: kMaxJoints
   seal_config(c);

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "firmware/executive/firmware_state.hpp"
+#include "firmware/monitors/crc_rate.hpp"
 #include "firmware/monitors/vision_margin.hpp"
 #include "firmware/protocol/diagnostics.hpp"
 #include "firmware/state/reset_token.hpp"
@@ -16,8 +17,12 @@
 namespace dz::fw {
 
 // Diagnostic codes of the firmware area 0x05xx (docs/firmware.md): 0x0500 + stop cause,
-// 0x0580 + fault cause.
-constexpr std::uint16_t diag_code_of(StopCause c) { return std::uint16_t(0x0500u + std::uint8_t(c)); }
+// 0x0580 + fault cause; the two CRC-rate causes keep the codes docs/protocol.md 6.1 gives them.
+constexpr std::uint16_t diag_code_of(StopCause c) {
+  return c == StopCause::RobotCrcRate    ? std::uint16_t(0x0103u)
+         : c == StopCause::VisionCrcRate ? std::uint16_t(0x0104u)
+                                         : std::uint16_t(0x0500u + std::uint8_t(c));
+}
 constexpr std::uint16_t diag_code_of(FaultCause f) { return std::uint16_t(0x0580u + std::uint8_t(f)); }
 
 template <class S>
@@ -94,6 +99,13 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
     ++c.robot_rejects[in.robot.reject_reason < kRejectReasonSlots ? in.robot.reject_reason : kRejectReasonSlots - 1];
   if (in.vision.rx == RxVerdict::Rejected)
     ++c.vision_rejects[in.vision.reject_reason < kRejectReasonSlots ? in.vision.reject_reason : kRejectReasonSlots - 1];
+  // CRC reject rate of each link (docs/protocol.md 8.5), whatever else arrived this cycle.
+  if (fw.robot_crc.update(crc_rejects_this_cycle(in.robot.rx, in.robot.reject_reason, in.robot.crc_rejects),
+                          now, cfg.crc_reject_limit, cfg.crc_window_us))
+    raise(present, StopCause::RobotCrcRate);
+  if (fw.vision_crc.update(crc_rejects_this_cycle(in.vision.rx, in.vision.reject_reason, in.vision.crc_rejects),
+                           now, cfg.crc_reject_limit, cfg.crc_window_us))
+    raise(present, StopCause::VisionCrcRate);
   if (in.robot.rx == RxVerdict::Accepted) {
     ++c.robot_rejects[0];
     // A black-channel resync follows a link interruption (or another sender taking the link
@@ -331,6 +343,8 @@ inline FwOutputs<S> step(FwState<S>& fw, const FwConfig<S>& cfg, const CycleInpu
       fw.obey.reset();
       fw.robot_seq.reset();
       fw.vision_seq.reset();
+      fw.robot_crc.reset();
+      fw.vision_crc.reset();
       fw.causes.clear();
       fw.have_robot = fw.have_vision = false;
       fw.actual_zone_consecutive = 0;

@@ -6,6 +6,7 @@
 
 #include "firmware/channel2/channel2.hpp"
 #include "firmware/config/selftest.hpp"
+#include "firmware/monitors/crc_rate.hpp"
 #include "firmware/monitors/limits.hpp"
 #include "firmware/monitors/obey.hpp"
 #include "firmware/monitors/sequence.hpp"
@@ -58,6 +59,8 @@ struct FwState {
   LimitVerdict limits{LimitVerdict::Ok};
   SequenceMonitor robot_seq{};
   SequenceMonitor vision_seq{};
+  CrcRateMonitor robot_crc{};   // docs/protocol.md 8.5
+  CrcRateMonitor vision_crc{};
   ObeyMonitor<S> obey{};
   std::uint32_t actual_zone_consecutive{0};
   CauseTracker causes{};

@@ -53,6 +53,8 @@ template <class S>
 struct HumanFrameIn {
   RxVerdict rx{RxVerdict::None};
   std::uint8_t reject_reason{0};  // receiver's reason code when rx == Rejected
+  std::uint8_t crc_rejects{0};    // CRC rejects among every PDU received this cycle (0: derive
+                                  // one from rx/reject_reason; crc_rate.hpp)
   std::uint32_t seq{0};
   bool resync{false};             // the receiver resynchronised on this PDU (after its watchdog
                                   // or a new session): sequence continuity restarts here
@@ -68,6 +70,7 @@ template <class S>
 struct RobotStateIn {
   RxVerdict rx{RxVerdict::None};
   std::uint8_t reject_reason{0};
+  std::uint8_t crc_rejects{0};  // as HumanFrameIn::crc_rejects
   std::uint32_t seq{0};
   bool resync{false};    // as HumanFrameIn::resync
   std::size_t n_joints{0};

@@ -41,8 +41,10 @@ enum class StopCause : std::uint8_t {
   SequenceGap = 8,     // accepted stream discontinuous beyond its gap
   ActualZone = 9,      // the zone at the ACTUAL velocity collides (monitor tripped)
   ControllerFault = 10,  // controller reports Fault
+  RobotCrcRate = 11,   // robot link: more CRC rejects than allowed within the window (0x0103)
+  VisionCrcRate = 12,  // vision link: likewise (0x0104)
 };
-inline constexpr std::size_t kStopCauseCount = 11;
+inline constexpr std::size_t kStopCauseCount = 13;
 
 enum class FaultCause : std::uint8_t {
   None = 0, SelftestConfigCrc = 1, SelftestKat = 2, RuntimeConfigCrc = 3, CycleOverrun = 4,
@@ -64,6 +66,8 @@ constexpr StopCategory category_of(StopCause c) {
     case StopCause::SequenceGap: return StopCategory::Cat2;
     case StopCause::ActualZone: return StopCategory::Cat1;
     case StopCause::ControllerFault: return StopCategory::Cat1;
+    case StopCause::RobotCrcRate: return StopCategory::Cat1;
+    case StopCause::VisionCrcRate: return StopCategory::Cat2;
   }
   return StopCategory::Cat0;
 }
@@ -121,6 +125,8 @@ constexpr const char* to_string(StopCause c) {
     case StopCause::SequenceGap: return "sequence_gap";
     case StopCause::ActualZone: return "actual_zone";
     case StopCause::ControllerFault: return "controller_fault";
+    case StopCause::RobotCrcRate: return "robot_crc_rate";
+    case StopCause::VisionCrcRate: return "vision_crc_rate";
   }
   return "unknown";
 }

@@ -43,7 +43,7 @@ bool to_float(const std::string& v, float& out) {
 const char* kCauseKeys[fw::kStopCauseCount] = {
     "vision_stale", "sensor_blind", "robot_watchdog", "human_in_zone", "robot_disobeys",
     "channels_disagree", "core_error", "joint_limits", "sequence_gap", "actual_zone",
-    "controller_fault"};
+    "controller_fault", "robot_crc_rate", "vision_crc_rate"};
 
 }  // namespace
 
@@ -72,6 +72,8 @@ bool parse_config_text(const std::string& text, const std::string& name, Cfg& c,
       {"standstill_tol", flt(c.standstill_tol)},
       {"stop_escalation_us", u64(c.stop_escalation_us)},
       {"diag_period_cycles", u32(c.diag_period_cycles)},
+      {"crc_reject_limit", u32(c.crc_reject_limit)},
+      {"crc_window_us", u64(c.crc_window_us)},
       {"search_tolerance", flt(c.search_tolerance)},
       {"agree_band", flt(c.channel2.agree_band)},
       {"fk_tol", flt(c.channel2.fk_tol)},

@@ -53,7 +53,7 @@ const char* state_name(dz::fw::SafetyState s) {
 const char* kCauseNames[dz::fw::kStopCauseCount] = {
     "vision_stale", "sensor_blind", "robot_watchdog", "human_in_zone", "robot_disobeys",
     "channels_disagree", "core_error", "joint_limits", "sequence_gap", "actual_zone",
-    "controller_fault"};
+    "controller_fault", "robot_crc_rate", "vision_crc_rate"};
 const char* kFaultNames[dz::fw::kFaultCauseCount] = {
     "none", "selftest_config_crc", "selftest_kat", "runtime_config_crc", "cycle_overrun",
     "stop_not_honoured", "time_went_backwards"};
@@ -184,6 +184,7 @@ int main(int argc, char** argv) {
     g_in.vision.rx = fw::RxVerdict::None;
     g_in.reset = fw::ResetRequestIn{};
     std::size_t n = 0;
+    std::uint8_t crc_robot = 0, crc_vision = 0;  // CRC rejects this cycle (docs/protocol.md 8.5)
     for (int k = 0; k < 16 && robot.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 16 PDUs
       proto::Header h;
       proto::RobotStatePdu p;
@@ -201,7 +202,9 @@ int main(int argc, char** argv) {
         g_in.robot.rx = fw::RxVerdict::Rejected;
         g_in.robot.reject_reason = static_cast<std::uint8_t>(r);
       }
+      if (fw::is_crc_reject(static_cast<std::uint8_t>(r)) && crc_robot < 255) ++crc_robot;
     }
+    g_in.robot.crc_rejects = crc_robot;
     for (int k = 0; k < 4 && vision.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 4 frames
       proto::Header h;
       vision_rx.poll(now);
@@ -213,7 +216,9 @@ int main(int argc, char** argv) {
         g_in.vision.rx = fw::RxVerdict::Rejected;
         g_in.vision.reject_reason = static_cast<std::uint8_t>(m);
       }
+      if (fw::is_crc_reject(static_cast<std::uint8_t>(r)) && crc_vision < 255) ++crc_vision;
     }
+    g_in.vision.crc_rejects = crc_vision;
     // 3-6: the executive.
     const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);

@@ -39,6 +39,7 @@ struct Harness {
   double q_offset0{0};         // added to joint 0 (limit injection)
   Micros last_cycle_us{200};
   std::uint32_t robot_seq_skip{0};
+  std::uint8_t robot_reject_reason{5};  // the reason of robot_rejected (5: CRC mismatch)
   bool robot_resync{false};  // the next accepted RobotState is a black-channel resync
   bool bad_shape{false}, plate{false};
   bool reverse{false};  // the robot runs its path backwards while reporting the forward q̇ₙ
@@ -109,7 +110,7 @@ struct Harness {
     in.reset = ResetRequestIn{};
     if (robot_rejected) {
       in.robot.rx = RxVerdict::Rejected;
-      in.robot.reject_reason = 5;  // CRC mismatch
+      in.robot.reject_reason = robot_reject_reason;
     } else if (!robot_silent) {
       in.robot.rx = RxVerdict::Accepted;
       in.robot.seq = robot_seq;

@@ -139,7 +139,9 @@ const FaultCase kFaults[] = {
      StopCause::SensorBlind, 34 / 2 + 2, (500 + 34) / 2 + 3},
     {"robot_silent", [](H& h) { h.robot_silent = true; }, [](H& h) { h.robot_silent = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
-    {"robot_rejected", [](H& h) { h.robot_rejected = true; }, [](H& h) { h.robot_rejected = false; },
+    // Rejected as repeated (a stuck transmitter); CRC rejects are the CRC-rate test's below.
+    {"robot_rejected", [](H& h) { h.robot_rejected = true; h.robot_reject_reason = 16; },
+     [](H& h) { h.robot_rejected = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
     {"robot_freezes", [](H& h) { h.freeze = true; }, [](H& h) { h.freeze = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
@@ -310,6 +312,44 @@ TEST(FwExecutiveFault, RejectsAreCountedPerReasonAndDegradedVisionEnlargesTheMar
   EXPECT_EQ(d.safety_state, proto::SafetyState::Degraded);
   EXPECT_EQ(d.cycles, g.fw.counters.cycles);
   EXPECT_GT(d.cycle_time_typical_ns, 0u);
+}
+
+// docs/protocol.md 8.5 in the cycle: the second CRC reject on the robot link within the window
+// stops (0x0103, category 1) even though the link stays alive; the cause stays while both rejects
+// are in the window, then clears after its hold time. One reject per window does not stop.
+TEST(FwExecutiveFault, CrcRejectRateStopsAtTheSecondRejectWithinTheWindow) {
+  H h;
+  h.cfg.crc_window_us = 2000000;  // 2 s, so that the test sees the cause leave the window
+  seal_config(h.cfg);
+  ASSERT_GT(h.start(), 0);
+  auto one_crc_reject = [&h] {  // one corrupted RobotState among the accepted ones
+    h.in.robot.crc_rejects = 0;
+    h.robot_rejected = true;
+    h.cycle();
+    h.robot_rejected = false;
+  };
+  one_crc_reject();
+  for (int k = 0; k < 20; ++k) h.cycle();
+  EXPECT_EQ(h.out.state, SafetyState::Run);  // one reject: within the limit
+  one_crc_reject();                           // the second, 42 ms later
+  h.cycle();
+  EXPECT_EQ(h.out.state, SafetyState::ProtectiveStop);
+  EXPECT_NE(h.out.causes & bit(StopCause::RobotCrcRate), 0u);
+  EXPECT_EQ(h.out.cmd.category, StopCategory::Cat1);
+  EXPECT_EQ(h.out.cmd.diag_code, 0x0103);
+  EXPECT_EQ(h.fw.counters.cause_episodes[static_cast<int>(StopCause::RobotCrcRate)], 1u);
+  // Present until the first reject is 2 s old, then the 1 s hold: RUN again after ~3 s.
+  const int rec = h.until([&] { return h.out.state == SafetyState::Run; }, 2000);
+  EXPECT_GT(rec, (2000000 - 44000 + 1000000) / 2000 - 2);
+  EXPECT_LE(rec, (2000000 + 1000000) / 2000 + 2);
+  // Just below the rate: one reject every window for 5 windows never stops.
+  for (int w = 0; w < 5; ++w) {
+    one_crc_reject();
+    for (int k = 0; k < 1000; ++k) {
+      h.cycle();
+      ASSERT_EQ(h.out.state, SafetyState::Run) << "window " << w << " cycle " << k;
+    }
+  }
 }
 
 }  // namespace

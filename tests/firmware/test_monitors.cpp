@@ -1,10 +1,12 @@
 // Monitors (firmware/monitors): the obey envelope accepts an obeying robot (reaction hold, then
 // deceleration) and trips a robot that keeps its speed within the documented time; sequence
-// continuity; joint limits; the degraded-vision margin.
+// continuity; joint limits; the degraded-vision margin; the CRC reject-rate monitor at and just
+// below its documented rate.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "firmware/monitors/crc_rate.hpp"
 #include "firmware/monitors/limits.hpp"
 #include "firmware/monitors/obey.hpp"
 #include "firmware/monitors/sequence.hpp"
@@ -137,6 +139,48 @@ TEST(FwVisionMargin, DegradedEnlargesBlindRefuses) {
   EXPECT_EQ(cycle_margin(p, cfg, static_cast<SensorStatus>(7), 0.05, static_cast<const double*>(nullptr), 0, 10.0, tmp), Status::InvalidArgument);
   cfg.degraded_age_factor = 0.5;
   EXPECT_EQ(cycle_margin(p, cfg, SensorStatus::Degraded, 0.05, static_cast<const double*>(nullptr), 0, 10.0, tmp), Status::OutOfRange);
+}
+
+// docs/protocol.md 8.5: more than `limit` CRC rejects within the window trips. The documented
+// rate (default limit 1 per hour): two rejects less than one window apart trip; two rejects one
+// window apart (the most the limit allows) do not, however long the run.
+TEST(FwCrcRate, TripsAtTheDocumentedRate) {
+  constexpr Micros kHour = 3600000000ull;
+  CrcRateMonitor m;
+  EXPECT_FALSE(m.update(1, 5 * kHour, 1, kHour));             // the first reject: allowed
+  EXPECT_FALSE(m.update(0, 5 * kHour + kHour / 4, 1, kHour));  // nothing new
+  EXPECT_TRUE(m.update(1, 5 * kHour + kHour / 2, 1, kHour));   // the second within the hour
+  EXPECT_TRUE(m.update(0, 6 * kHour - 1, 1, kHour));           // present while both are in it
+  EXPECT_FALSE(m.update(0, 6 * kHour, 1, kHour));              // the first left the window
+  EXPECT_TRUE(m.update(1, 6 * kHour + 1, 1, kHour));           // a third, < 1 h after the second
+  // A burst in one cycle (a receiver reporting several CRC rejects at once) trips at once.
+  CrcRateMonitor b;
+  EXPECT_TRUE(b.update(2, 1000, 1, kHour));
+  EXPECT_EQ(b.total, 2u);
+  // limit 3: the fourth reject within the window trips, the third does not.
+  CrcRateMonitor c;
+  EXPECT_FALSE(c.update(1, 0, 3, kHour));
+  EXPECT_FALSE(c.update(1, 10, 3, kHour));
+  EXPECT_FALSE(c.update(1, 20, 3, kHour));
+  EXPECT_TRUE(c.update(1, 30, 3, kHour));
+}
+
+TEST(FwCrcRate, DoesNotTripJustBelowTheRate) {
+  constexpr Micros kHour = 3600000000ull;
+  CrcRateMonitor m;
+  // One CRC reject exactly every window (1 per hour = the limit, just below "more than 1"),
+  // for 1000 hours: never present.
+  for (Micros k = 0; k < 1000; ++k)  // bound: 1000 windows
+    EXPECT_FALSE(m.update(1, 1 + k * kHour, 1, kHour)) << k;
+  EXPECT_EQ(m.total, 1000u);
+  // Only CRC verdicts count; a receiver count, when given, replaces the verdict.
+  EXPECT_EQ(crc_rejects_this_cycle(RxVerdict::Rejected, 5, 0), 1u);
+  EXPECT_EQ(crc_rejects_this_cycle(RxVerdict::Rejected, 4, 0), 1u);
+  EXPECT_EQ(crc_rejects_this_cycle(RxVerdict::Rejected, 16, 0), 0u);
+  EXPECT_EQ(crc_rejects_this_cycle(RxVerdict::Accepted, 0, 3), 3u);
+  // An out-of-range limit (refused by validate_config) fails safe: every reject trips.
+  CrcRateMonitor f;
+  EXPECT_TRUE(f.update(1, 0, kMaxCrcRejectLimit + 1, kHour));
 }
 
 }  // namespace
