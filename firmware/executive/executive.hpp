@@ -422,6 +422,7 @@ inline proto::DiagnosticsPdu diagnostics(const FwState<S>& fw, const FwConfig<S>
   const Micros worst = c.cycle_worst_us < 4000000u ? c.cycle_worst_us : 4000000u;
   d.cycle_time_worst_ns = static_cast<std::uint32_t>(worst * 1000u);
   d.cycle_time_typical_ns = static_cast<std::uint32_t>(typical_cycle_us(c, cfg.cycle_budget_us) * 1000u);
+  d.reset_nonce = fw.state == SafetyState::Fault ? fw.nonce : 0u;  // docs/protocol.md 6.2
   d.links[0].lost = c.robot_lost;
   d.links[1].lost = c.vision_lost;
   for (std::size_t r = 0; r < kRejectReasonSlots; ++r) {  // bound: kRejectReasonSlots

@@ -10,6 +10,7 @@
 #include "firmware/io/inputs.hpp"
 #include "firmware/protocol/human_frame.hpp"
 #include "firmware/protocol/quantize.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "firmware/protocol/robot_link.hpp"
 
 namespace dz::fw {
@@ -102,6 +103,16 @@ inline proto::SpeedCommandPdu command_to_wire(const SpeedCommandOut<S>& c) {
   p.diagnostic_code = c.diag_code;
   p.echo_robot_sequence = c.echo_robot_seq;
   return p;
+}
+
+// A decoded ResetRequest (docs/protocol.md 6.2) as the cycle's reset request; the executive
+// decides in FAULT whether nonce and token match (firmware/state/reset_token.hpp).
+inline ResetRequestIn reset_from_wire(const proto::ResetRequestPdu& p) {
+  ResetRequestIn r;
+  r.present = true;
+  r.nonce = p.nonce;
+  r.token = p.token;
+  return r;
 }
 
 }  // namespace dz::fw

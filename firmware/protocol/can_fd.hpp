@@ -31,6 +31,7 @@ constexpr std::uint32_t can_id_offset(PduType t) {
     case PduType::RobotState: return 0x10;
     case PduType::Diagnostics: return 0x20;
     case PduType::HumanFrame: return 0x30;  // not carried over CAN (too large); reserved
+    case PduType::ResetRequest: return 0x40;
   }
   return 0x30;
 }
@@ -40,6 +41,7 @@ constexpr std::size_t can_fragments_of(PduType t) {
     case PduType::SpeedCommand: return can_fragment_count(kSpeedCommandPduBytes);  // 1
     case PduType::RobotState: return can_fragment_count(kRobotStatePduBytes);      // 2
     case PduType::Diagnostics: return can_fragment_count(kDiagnosticsPduBytes);    // 6
+    case PduType::ResetRequest: return can_fragment_count(kResetRequestPduBytes);  // 1
     case PduType::HumanFrame: return 0;
   }
   return 0;
@@ -111,6 +113,7 @@ class CanReassembler {
       case PduType::SpeedCommand: return 0;
       case PduType::RobotState: return 1;
       case PduType::Diagnostics: return 2;
+      case PduType::ResetRequest: return 3;
       case PduType::HumanFrame: return -1;
     }
     return -1;
@@ -120,6 +123,7 @@ class CanReassembler {
       case PduType::SpeedCommand: return kSpeedCommandPduBytes;
       case PduType::RobotState: return kRobotStatePduBytes;
       case PduType::Diagnostics: return kDiagnosticsPduBytes;
+      case PduType::ResetRequest: return kResetRequestPduBytes;
       case PduType::HumanFrame: return 0;
     }
     return 0;
@@ -128,9 +132,10 @@ class CanReassembler {
   Reject push_impl(const CanFdFrame& f, std::uint64_t now_us, bool* complete) {
     if (f.len != kCanFdFrameBytes || f.id < base_id_) return Reject::FragmentBad;
     const std::uint32_t rel = f.id - base_id_;
-    const auto type_code = static_cast<std::uint8_t>(rel >> 4);  // 0 SC, 1 RS, 2 Diag
-    const PduType types[3] = {PduType::SpeedCommand, PduType::RobotState, PduType::Diagnostics};
-    if (type_code > 2) return Reject::FragmentBad;
+    const auto type_code = static_cast<std::uint8_t>(rel >> 4);  // 0 SC, 1 RS, 2 Diag, 4 Reset
+    const PduType types[5] = {PduType::SpeedCommand, PduType::RobotState, PduType::Diagnostics,
+                              PduType::HumanFrame, PduType::ResetRequest};
+    if (type_code > 4 || type_code == 3) return Reject::FragmentBad;  // 3: HumanFrame, not on CAN
     const PduType type = types[type_code];
     const std::size_t index = f.data[0] >> 4;
     const std::size_t count = static_cast<std::size_t>(f.data[0] & 0x0Fu) + 1u;
@@ -178,7 +183,7 @@ class CanReassembler {
 
   std::uint32_t base_id_;
   std::uint64_t timeout_us_;
-  Slot slots_[3];
+  Slot slots_[4];
   std::uint8_t out_[kSlotBytes] = {};
   std::size_t out_size_ = 0;
   RejectCounters counters_;

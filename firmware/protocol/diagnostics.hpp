@@ -46,6 +46,7 @@ struct DiagnosticsPdu {
   std::uint32_t cycle_time_worst_ns = 0;    // longest cycle since start-up
   std::uint32_t cycle_time_typical_ns = 0;  // typical (median of the last window) cycle
   LinkDiag links[kDiagLinks];
+  std::uint32_t reset_nonce = 0;  // in FAULT: the nonce a ResetRequest must answer; else 0
 };
 
 inline std::size_t payload_size(const DiagnosticsPdu&) { return kDiagnosticsPayload; }
@@ -63,6 +64,7 @@ inline void write_payload(WireWriter& w, const DiagnosticsPdu& p) {
     w.u32(p.links[l].watchdog_expiries);
     for (std::size_t i = 0; i < kRejectSlots; ++i) w.u32(p.links[l].counters[i]);  // bound: kRejectSlots
   }
+  w.u32(p.reset_nonce);
 }
 inline Reject read_payload(WireReader& r, DiagnosticsPdu& p) {
   const std::uint8_t st = r.u8();
@@ -80,13 +82,16 @@ inline Reject read_payload(WireReader& r, DiagnosticsPdu& p) {
     p.links[l].watchdog_expiries = r.u32();
     for (std::size_t i = 0; i < kRejectSlots; ++i) p.links[l].counters[i] = r.u32();  // bound: kRejectSlots
   }
+  p.reset_nonce = r.u32();
   return Reject::None;
 }
 inline Reject validate(const DiagnosticsPdu& p) {
   if (!valid_safety_state(static_cast<std::uint8_t>(p.safety_state))) return Reject::FieldRange;
   if (p.reserved != 0) return Reject::Inconsistent;
+  // A reset nonce is published only in FAULT (docs/protocol.md 6.2).
+  if (p.reset_nonce != 0 && p.safety_state != SafetyState::Fault) return Reject::Inconsistent;
   return Reject::None;
 }
-static_assert(kDiagnosticsPayload == 24 + kDiagLinks * (8 + 4 * kRejectSlots), "layout");
+static_assert(kDiagnosticsPayload == 24 + kDiagLinks * (8 + 4 * kRejectSlots) + 4, "layout");
 
 }  // namespace dz::proto

@@ -23,16 +23,18 @@ enum class PduType : std::uint8_t {
   SpeedCommand = 2,  // safety -> robot controller, every 2 ms
   HumanFrame = 3,    // vision unit -> safety, 30 Hz
   Diagnostics = 4,   // safety -> robot controller or maintenance peer, periodic
+  ResetRequest = 5,  // requester -> safety, sporadic: authenticated reset of a latched FAULT
 };
 
 inline constexpr std::size_t kHeaderBytes = 16;
 inline constexpr std::size_t kCrcBytes = 4;
 inline constexpr std::size_t kFrameOverhead = kHeaderBytes + kCrcBytes;
 
-// Payload sizes. RobotState, SpeedCommand and Diagnostics are fixed; HumanFrame varies.
+// Payload sizes. RobotState, SpeedCommand, Diagnostics and ResetRequest are fixed; HumanFrame varies.
 inline constexpr std::size_t kRobotStatePayload = 64;
 inline constexpr std::size_t kSpeedCommandPayload = 12;
-inline constexpr std::size_t kDiagnosticsPayload = 296;
+inline constexpr std::size_t kDiagnosticsPayload = 300;
+inline constexpr std::size_t kResetRequestPayload = 12;
 inline constexpr std::size_t kHumanFrameFixedPayload = 8;
 inline constexpr std::size_t kShapeRecordBytes = 8;  // before its points
 inline constexpr std::size_t kPointBytes = 12;
@@ -44,7 +46,8 @@ inline constexpr std::size_t kHumanFrameMaxPayload =
 
 inline constexpr std::size_t kRobotStatePduBytes = kFrameOverhead + kRobotStatePayload;      // 84
 inline constexpr std::size_t kSpeedCommandPduBytes = kFrameOverhead + kSpeedCommandPayload;  // 32
-inline constexpr std::size_t kDiagnosticsPduBytes = kFrameOverhead + kDiagnosticsPayload;    // 316
+inline constexpr std::size_t kDiagnosticsPduBytes = kFrameOverhead + kDiagnosticsPayload;    // 320
+inline constexpr std::size_t kResetRequestPduBytes = kFrameOverhead + kResetRequestPayload;  // 32
 inline constexpr std::size_t kHumanFrameMinPduBytes = kFrameOverhead + kHumanFrameFixedPayload;
 inline constexpr std::size_t kHumanFrameMaxPduBytes = kFrameOverhead + kHumanFrameMaxPayload;
 // The size cap of every PDU on every link: the largest HumanFrame (40 988 bytes). It fits one
@@ -62,7 +65,7 @@ struct Header {
   std::uint16_t payload_length = 0;
 };
 
-constexpr bool valid_type(std::uint8_t t) { return t >= 1 && t <= 4; }
+constexpr bool valid_type(std::uint8_t t) { return t >= 1 && t <= 5; }
 
 // Payload length rule of each type: exact for the fixed ones, a range for HumanFrame.
 constexpr bool payload_length_ok(PduType t, std::size_t len) {
@@ -70,6 +73,7 @@ constexpr bool payload_length_ok(PduType t, std::size_t len) {
     case PduType::RobotState: return len == kRobotStatePayload;
     case PduType::SpeedCommand: return len == kSpeedCommandPayload;
     case PduType::Diagnostics: return len == kDiagnosticsPayload;
+    case PduType::ResetRequest: return len == kResetRequestPayload;
     case PduType::HumanFrame:
       return len >= kHumanFrameFixedPayload && len <= kHumanFrameMaxPayload;
   }
@@ -83,6 +87,7 @@ constexpr std::size_t max_frame_bytes(PduType t) {
     case PduType::RobotState: return kRobotStatePduBytes;
     case PduType::SpeedCommand: return kSpeedCommandPduBytes;
     case PduType::Diagnostics: return kDiagnosticsPduBytes;
+    case PduType::ResetRequest: return kResetRequestPduBytes;
     case PduType::HumanFrame: return kHumanFrameMaxPduBytes;
   }
   return kMaxPduBytes;

@@ -9,8 +9,11 @@
 
 #include "firmware/black_channel/receiver.hpp"
 #include "firmware/protocol/quantize.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "firmware/protocol/robot_link.hpp"
+#include "firmware/state/reset_token.hpp"
 #include "sim/dz/commands.hpp"
+#include "sim/emu/diag_monitor.hpp"
 #include "sim/emu/emu_common.hpp"
 #include "sim/plant/controller.hpp"
 #include "sim/referee/referee.hpp"
@@ -20,14 +23,22 @@ namespace dz::cli {
 const char* robot_emu_usage() {
   return "usage: dz robot-emu --link SPEC [--max-seconds S] [--epoch-us T] [--cell N]\n"
          "                    [--trace FILE] [--bvh FILE] [--fault KIND --fault-at S --fault-for S]...\n"
+         "                    [--reset-at S --reset-crc HEX [--requester N]]\n"
          "  robot controller emulator on the robot link (udp:L>P or cannelloni:L>P); KIND: crc,\n"
-         "  repeat, reorder, loss, delay, foreign, masquerade, misaddress, ignore-delta, freeze\n";
+         "  repeat, reorder, loss, delay, foreign, masquerade, misaddress, ignore-delta, freeze.\n"
+         "  Decodes the Diagnostics it receives (a line per change of state/code/nonce). From\n"
+         "  --reset-at S on, while the Diagnostics report FAULT, sends a ResetRequest for the\n"
+         "  published nonce with the token of configuration CRC HEX (`dzfw --check-config`), at\n"
+         "  most 3 attempts (docs/protocol.md 6.2)\n";
 }
 
 int run_robot_emu(const std::vector<std::string>& argv) {
   std::vector<std::string> valued = emu::common_valued();
   valued.push_back("link");
   valued.push_back("trace");
+  valued.push_back("reset-at");
+  valued.push_back("reset-crc");
+  valued.push_back("requester");
   const Args a = parse_args(argv, valued, {"help"});
   if (a.has("help")) {
     std::fputs(robot_emu_usage(), stdout);
@@ -38,6 +49,15 @@ int run_robot_emu(const std::vector<std::string>& argv) {
     return emu::is_comm_fault(k) || k == emu::FaultKind::IgnoreDelta || k == emu::FaultKind::Freeze;
   });
   if (!a.has("link")) throw UsageError("--link SPEC is required");
+  const bool reset_wanted = a.has("reset-at");
+  const double reset_at = std::strtod(a.get("reset-at", "0").c_str(), nullptr);
+  char* crc_end = nullptr;
+  const std::string crc_text = a.get("reset-crc", "");
+  const unsigned long reset_crc = std::strtoul(crc_text.c_str(), &crc_end, 16);
+  const long requester = std::strtol(a.get("requester", "1").c_str(), nullptr, 10);
+  if (reset_wanted && (!(reset_at >= 0) || crc_text.empty() || *crc_end != '\0' || reset_crc > 0xFFFFFFFFul))
+    throw UsageError("--reset-at S needs --reset-crc HEX (the configuration CRC, dzfw --check-config)");
+  if (requester < 1 || requester > 0xFFFF) throw UsageError("--requester: 1..65535");
   emu::PduLink link;
   std::string err;
   if (!link.open(a.get("link", ""), err)) throw UsageError(err);
@@ -72,6 +92,12 @@ int run_robot_emu(const std::vector<std::string>& argv) {
                 static_cast<std::uint16_t>((start ^ (start >> 20)) % 0xFFFE + 1), 1};
   emu::FaultySender sender(link, c.faults, static_cast<std::uint16_t>(0x0100 + (cell % 255) + 1),
                            static_cast<std::uint16_t>(0x0400 + cell));
+  bc::LinkTx reset_tx{static_cast<std::uint16_t>(0x0500 + cell),
+                      static_cast<std::uint16_t>((start ^ (start >> 12)) % 0xFFFE + 1), 1};
+  emu::DiagMonitor diag(c.cell);
+  constexpr int kMaxResetAttempts = 3;
+  int reset_attempts = 0;
+  std::uint32_t reset_nonce_sent = 0;
   emu::install_stop_handlers();
   std::printf("robot-emu: start link=%s epoch_us=%llu faults=%zu\n", a.get("link", "").c_str(),
               static_cast<unsigned long long>(c.epoch_us), c.faults.windows.size());
@@ -99,7 +125,10 @@ int run_robot_emu(const std::vector<std::string>& argv) {
     for (int k = 0; k < 16 && link.receive(rx, sizeof rx, n, now); ++k) {
       proto::Header h;
       proto::SpeedCommandPdu p;
-      if (n > 0 && rx[0] != static_cast<std::uint8_t>(proto::PduType::SpeedCommand)) continue;  // Diagnostics
+      if (n > 0 && rx[0] == static_cast<std::uint8_t>(proto::PduType::Diagnostics)) {
+        diag.push(rx, n, now, t);
+        continue;
+      }
       if (bc::receive(cmd_rx, rx, n, now, h, p) != proto::Reject::None) continue;
       cmd = p;
       have_cmd = true;
@@ -112,6 +141,22 @@ int run_robot_emu(const std::vector<std::string>& argv) {
                     double(p.delta) / proto::kDeltaOne, p.stop_category,
                     static_cast<unsigned>(p.safety_state), p.diagnostic_code);
       last_stop = stop;
+    }
+    // Authenticated reset (docs/protocol.md 6.2): answer the nonce of a FAULT once per nonce.
+    if (reset_wanted && t >= reset_at && reset_attempts < kMaxResetAttempts && diag.have() &&
+        diag.last().safety_state == proto::SafetyState::Fault && diag.last().reset_nonce != 0 &&
+        diag.last().reset_nonce != reset_nonce_sent) {
+      proto::ResetRequestPdu q;
+      q.nonce = diag.last().reset_nonce;
+      q.token = fw::reset_token(static_cast<std::uint32_t>(reset_crc), q.nonce);
+      q.requester_id = static_cast<std::uint16_t>(requester);
+      std::uint8_t rb[proto::kResetRequestPduBytes];
+      const std::size_t len = proto::encode_pdu(reset_tx.next(static_cast<std::uint32_t>(now)), q, rb, sizeof rb);
+      const bool sent = len != 0 && link.send(rb, len) == hal::Status::Ok;
+      reset_nonce_sent = q.nonce;
+      ++reset_attempts;
+      std::printf("t=%.4f reset request %d nonce=0x%08x token=0x%08x %s\n", t, reset_attempts, q.nonce,
+                  q.token, sent ? "sent" : "NOT sent");
     }
     // The controller's own link watchdog: no valid command for 20 ms -> delta 0.
     const bool cmd_fresh = have_cmd && now - cmd_rx_us <= 20000;
@@ -173,6 +218,7 @@ int run_robot_emu(const std::vector<std::string>& argv) {
               static_cast<unsigned long long>(violations), static_cast<unsigned long long>(contacts), min_sep,
               plant.state().tau, static_cast<unsigned long long>(sender.sent()),
               static_cast<unsigned long long>(sender.altered()));
+  std::printf("robot-emu: summary %s reset_requests=%d\n", diag.summary().c_str(), reset_attempts);
   return kExitOk;
 }
 

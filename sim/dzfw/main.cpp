@@ -28,13 +28,14 @@ void on_signal(int) { g_stop = 1; }
 
 const char* kUsage =
     "usage: dzfw --robot SPEC --vision SPEC [--config FILE] [--max-seconds S] [--cell N]\n"
-    "  --robot SPEC    robot link: RobotState in, SpeedCommand + Diagnostics out\n"
+    "  --robot SPEC    robot link: RobotState and ResetRequest in, SpeedCommand + Diagnostics out\n"
     "                  (udp:LOCAL>PEER or cannelloni:LOCAL>PEER, docs/hal.md)\n"
     "  --vision SPEC   vision link: HumanFrame in (udp:LOCAL or udp:LOCAL>PEER)\n"
     "  --config FILE   key = value configuration (docs/firmware.md); default: the shipped table\n"
     "  --max-seconds S stop after S seconds (default 0 = until SIGINT/SIGTERM)\n"
     "  --cell N        connection IDs of cell N (docs/protocol.md 3.2), default 1\n"
     "  --epoch-us T    log times relative to CLOCK_MONOTONIC T us (the emulators' scenario time)\n"
+    "  --check-config  load and validate the configuration, print its CRC, exit (0 ok, 2 refused)\n"
     "  --robot-delay-us U, --vision-delay-us U\n"
     "                  black-channel delay-growth bounds (docs/protocol.md 8.1: 1000, 20000)\n"
     "exit: 0 clean stop, 1 runtime failure, 2 usage or configuration error\n";
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
   unsigned cell = 1;
   std::uint64_t epoch_us = 0;  // log time base (CLOCK_MONOTONIC us); 0: dzfw's start
   std::uint32_t robot_delay_us = 1000, vision_delay_us = 20000;
+  bool check_config = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto val = [&]() -> std::string {
@@ -112,8 +114,19 @@ int main(int argc, char** argv) {
     else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
     else if (a == "--epoch-us") epoch_us = std::strtoull(val().c_str(), nullptr, 10);
     else if (a == "--cell") cell = static_cast<unsigned>(std::atoi(val().c_str()));
+    else if (a == "--check-config") check_config = true;
     else if (a == "--help" || a == "-h") { std::fputs(kUsage, stdout); return 0; }
     else { std::fprintf(stderr, "dzfw: unknown option '%s'\n%s", a.c_str(), kUsage); return 2; }
+  }
+  if (check_config) {  // the integrator's check of a file, and the CRC a reset requester needs
+    fwhost::Cfg c = fw::default_config<float>();
+    std::string e;
+    if (!config_path.empty() && !fwhost::load_config_file(config_path, c, e)) {
+      std::fprintf(stderr, "dzfw: %s\n", e.c_str());
+      return 2;
+    }
+    std::printf("dzfw: config %s ok crc=0x%08x\n", config_path.empty() ? "(default)" : config_path.c_str(), c.crc);
+    return 0;
   }
   if (robot_spec.empty() || vision_spec.empty() || cell < 1 || cell > 255 || max_seconds < 0) {
     std::fprintf(stderr, "dzfw: --robot and --vision are required (cell 1..255)\n%s", kUsage);
@@ -153,7 +166,14 @@ int main(int argc, char** argv) {
   vc.max_sequence_gap = cfg.max_vision_gap;
   vc.max_delay_growth_us = vision_delay_us;
   vc.clock_drift_ppm = 200;
-  bc::LinkRx robot_rx(rc), vision_rx(vc);
+  bc::LinkConfig qc;  // ResetRequest (docs/protocol.md 6.2): sporadic, on the robot link
+  qc.connection_id = static_cast<std::uint16_t>(0x0500 + c16);
+  qc.type = proto::PduType::ResetRequest;
+  qc.watchdog_us = 1000000;
+  qc.max_sequence_gap = 1000;
+  qc.max_delay_growth_us = 100000;
+  qc.clock_drift_ppm = 200;
+  bc::LinkRx robot_rx(rc), vision_rx(vc), reset_rx(qc);
 
   hal::host::PosixMonotonicClock clock;
   hal::MonotonicTime t;
@@ -187,6 +207,16 @@ int main(int argc, char** argv) {
     std::uint8_t crc_robot = 0, crc_vision = 0;  // CRC rejects this cycle (docs/protocol.md 8.5)
     for (int k = 0; k < 16 && robot.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 16 PDUs
       proto::Header h;
+      if (n > 0 && g_rx[0] == static_cast<std::uint8_t>(proto::PduType::ResetRequest)) {
+        proto::ResetRequestPdu q;
+        const proto::Reject r = bc::receive(reset_rx, g_rx, n, now, h, q);
+        if (r == proto::Reject::None) g_in.reset = fw::reset_from_wire(q);
+        std::printf("t=%.3f reset request requester=%u nonce=0x%08x %s\n", (double(now) - tlog0) * 1e-6,
+                    r == proto::Reject::None ? q.requester_id : 0u, r == proto::Reject::None ? q.nonce : 0u,
+                    r != proto::Reject::None ? proto::to_string(r)
+                    : g_fw.state == fw::SafetyState::Fault ? "to the executive" : "ignored (not in FAULT)");
+        continue;
+      }
       proto::RobotStatePdu p;
       robot_rx.poll(now);
       const bool resync = robot_rx.state != bc::LinkState::Alive;
@@ -227,6 +257,10 @@ int main(int argc, char** argv) {
     // network's softirq work lands on the sending thread) that the target's dedicated core does
     // not have; the wall-clock lateness is reported apart (missed_periods, worst_wake_late_us).
     last_cycle_us = thread_cpu_us() - cpu0;
+    if (g_in.reset.present && out.previous == fw::SafetyState::Fault)
+      std::printf("t=%.3f reset %s (resets accepted=%u refused=%u)\n", (double(now) - tlog0) * 1e-6,
+                  out.state == fw::SafetyState::Fault ? "refused" : "accepted", g_fw.counters.resets_accepted,
+                  g_fw.counters.resets_refused);
     ++cycles;
     // 7: encode and send.
     std::uint8_t buf[proto::kDiagnosticsPduBytes];
@@ -278,6 +312,9 @@ int main(int argc, char** argv) {
   std::printf("dzfw: summary vision accepted=%u lost=%u watchdog_expiries=%u rejects:%s\n",
               vision_rx.counters.n[0], vision_rx.lost, vision_rx.watchdog_expiries,
               rejects_text(vision_rx.counters.n).c_str());
+  std::printf("dzfw: summary reset accepted_pdus=%u rejects:%s resets accepted=%u refused=%u\n",
+              reset_rx.counters.n[0], rejects_text(reset_rx.counters.n).c_str(), c.resets_accepted,
+              c.resets_refused);
   std::printf("dzfw: summary channel2 confirmed=%u limited=%u disagree=%u fault=%u\n", c.c2_verdicts[0],
               c.c2_verdicts[1], c.c2_verdicts[2], c.c2_verdicts[3]);
   return 0;

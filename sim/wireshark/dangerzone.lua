@@ -1,5 +1,5 @@
 -- Wireshark dissector of the dangerzone safety links (docs/protocol.md, docs/wireshark.md):
---   * robot link (RobotState, SpeedCommand, Diagnostics) and vision link (HumanFrame), one PDU
+--   * robot link (RobotState, SpeedCommand, Diagnostics, ResetRequest) and vision link (HumanFrame), one PDU
 --     per UDP datagram;
 --   * the same PDUs cut into CAN FD fragments (docs/protocol.md, CAN FD) inside cannelloni v2
 --     datagrams (CAN over UDP, default port 20000), reassembled across datagrams.
@@ -40,8 +40,9 @@ end
 -- Wire constants (docs/protocol.md)
 local HEADER, CRC = 16, 4
 local PROTOCOL_VERSION = 1
-local TYPE = { [1] = "RobotState", [2] = "SpeedCommand", [3] = "HumanFrame", [4] = "Diagnostics" }
-local PAYLOAD = { [1] = 64, [2] = 12, [4] = 296 }  -- HumanFrame: 8 .. max
+local TYPE = { [1] = "RobotState", [2] = "SpeedCommand", [3] = "HumanFrame", [4] = "Diagnostics",
+               [5] = "ResetRequest" }
+local PAYLOAD = { [1] = 64, [2] = 12, [4] = 300, [5] = 12 }  -- HumanFrame: 8 .. max
 local HUMAN_FIXED, SHAPE_BYTES, POINT_BYTES = 8, 8, 12
 local DELTA_ONE = 65535
 local JOINTS = 7
@@ -70,8 +71,8 @@ local REJECT = { [0] = "accepted", "too_short", "too_long", "all_zero", "crc_zer
                  "fragment_bad", "fragment_mixed", "fragment_duplicate", "fragment_stale" }
 -- CAN FD fragmentation: 64-byte frames, data[0] = index << 4 | (count - 1), data[1] = tag.
 local CAN_FRAME, CAN_FRAG_DATA = 64, 62
-local CAN_TYPE_OF_OFFSET = { [0] = 2, [1] = 1, [2] = 4 }  -- (id - base) >> 4 -> PDU type
-local CAN_FRAGMENTS = { [1] = 2, [2] = 1, [4] = 6 }
+local CAN_TYPE_OF_OFFSET = { [0] = 2, [1] = 1, [2] = 4, [4] = 5 }  -- (id - base) >> 4 -> PDU type
+local CAN_FRAGMENTS = { [1] = 2, [2] = 1, [4] = 6, [5] = 1 }
 
 ----------------------------------------------------------------------------------------------
 local dz = Proto("dangerzone", "dangerzone safety link")
@@ -149,6 +150,13 @@ add("dg_lost", ProtoField.uint32("dangerzone.dg.link.lost", "Lost PDUs", base.DE
 add("dg_wd", ProtoField.uint32("dangerzone.dg.link.watchdog_expiries", "Watchdog expiries",
                                base.DEC))
 add("dg_ctr", ProtoField.uint32("dangerzone.dg.link.counter", "Counter", base.DEC))
+add("dg_nonce", ProtoField.uint32("dangerzone.dg.reset_nonce", "Reset nonce (FAULT only)", base.HEX))
+-- ResetRequest (docs/protocol.md 6.2)
+add("rr_nonce", ProtoField.uint32("dangerzone.rr.nonce", "Nonce answered", base.HEX))
+add("rr_token", ProtoField.uint32("dangerzone.rr.token", "Token (CRC-32C DZRESET1|config CRC|nonce)",
+                                  base.HEX))
+add("rr_req", ProtoField.uint16("dangerzone.rr.requester_id", "Requester ID", base.DEC))
+add("rr_res", ProtoField.uint16("dangerzone.rr.reserved", "Reserved", base.HEX))
 -- CAN FD fragment (inside cannelloni)
 add("fr_index", ProtoField.uint8("dangerzone.can.fragment_index", "Fragment index", base.DEC))
 add("fr_count", ProtoField.uint8("dangerzone.can.fragment_count", "Fragment count", base.DEC))
@@ -372,11 +380,30 @@ local function dissect_diagnostics(tvb, pinfo, tree, o)
           (REJECT[r] or ("slot " .. r)) .. ": ")
     end
   end
-  return problems, "state=" .. (SAFETY_STATE[st] or "?")
+  tree:add_le(F.dg_nonce, tvb:range(o + 296, 4))
+  local nonce = tvb:range(o + 296, 4):le_uint()
+  if nonce ~= 0 and st ~= 5 then problems[#problems + 1] = "reset nonce outside FAULT" end
+  return problems, "state=" .. (SAFETY_STATE[st] or "?") ..
+                   (nonce ~= 0 and string.format(" nonce=0x%08x", nonce) or "")
+end
+
+local function dissect_reset_request(tvb, pinfo, tree, o)
+  local problems = {}
+  local nonce = tvb:range(o, 4):le_uint()
+  tree:add_le(F.rr_nonce, tvb:range(o, 4))
+  if nonce == 0 then problems[#problems + 1] = "nonce 0" end
+  tree:add_le(F.rr_token, tvb:range(o + 4, 4))
+  local req = tvb:range(o + 8, 2):le_uint()
+  tree:add_le(F.rr_req, tvb:range(o + 8, 2))
+  if req == 0 then problems[#problems + 1] = "requester_id 0" end
+  tree:add_le(F.rr_res, tvb:range(o + 10, 2))
+  if tvb:range(o + 10, 2):le_uint() ~= 0 then problems[#problems + 1] = "reserved not zero" end
+  return problems, string.format("requester=%d nonce=0x%08x", req, nonce)
 end
 
 local PAYLOAD_DISSECTOR = { [1] = dissect_robot_state, [2] = dissect_speed_command,
-                            [3] = dissect_human_frame, [4] = dissect_diagnostics }
+                            [3] = dissect_human_frame, [4] = dissect_diagnostics,
+                            [5] = dissect_reset_request }
 
 -- One PDU in tvb[0, len). `key` tells PDUs of one packet apart. Returns the verdict string.
 local function dissect_pdu(tvb, pinfo, root, key, how, transport)

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "firmware/io/wire_adapter.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "fw_harness.hpp"
 #include "tests/noheap/alloc_counter.hpp"
 
@@ -350,6 +352,59 @@ TEST(FwExecutiveFault, CrcRejectRateStopsAtTheSecondRejectWithinTheWindow) {
       ASSERT_EQ(h.out.state, SafetyState::Run) << "window " << w << " cycle " << k;
     }
   }
+}
+
+// docs/protocol.md 6.2 end to end through the codecs: the Diagnostics publish the nonce only in
+// FAULT; a ResetRequest built from it (token over the configuration CRC) is encoded, decoded,
+// mapped into the cycle and accepted; the same bytes again (a replay) are refused afterwards.
+TEST(FwExecutiveFault, ResetRequestPduFromTheDiagnosticsNonceLeavesFault) {
+  H h;
+  ASSERT_GT(h.start(), 0);
+  EXPECT_EQ(diagnostics(h.fw, h.cfg).reset_nonce, 0u);  // not in FAULT: no nonce
+  h.last_cycle_us = h.cfg.cycle_budget_us + 1;  // an overrun: latched FAULT
+  h.cycle();
+  h.last_cycle_us = 200;
+  ASSERT_EQ(h.out.state, SafetyState::Fault);
+  std::uint8_t diag[proto::kDiagnosticsPduBytes];
+  proto::Header dh;
+  dh.connection_id = 0x0401;
+  dh.session_id = 7;
+  dh.sequence = 1;
+  ASSERT_EQ(proto::encode_pdu(dh, diagnostics(h.fw, h.cfg), diag, sizeof diag), sizeof diag);
+  proto::DiagnosticsPdu d;
+  ASSERT_EQ(proto::decode_pdu(diag, sizeof diag, dh, d), proto::Reject::None);
+  ASSERT_NE(d.reset_nonce, 0u);
+  EXPECT_EQ(d.reset_nonce, h.out.nonce);
+  // The requester: nonce from the Diagnostics, token over the configuration CRC it knows.
+  proto::ResetRequestPdu rq;
+  rq.nonce = d.reset_nonce;
+  rq.token = reset_token(h.cfg.crc, d.reset_nonce);
+  rq.requester_id = 1;
+  proto::Header rh;
+  rh.connection_id = 0x0501;
+  rh.session_id = 9;
+  rh.sequence = 1;
+  std::uint8_t wire[proto::kResetRequestPduBytes];
+  ASSERT_EQ(proto::encode_pdu(rh, rq, wire, sizeof wire), sizeof wire);
+  proto::ResetRequestPdu got;
+  ASSERT_EQ(proto::decode_pdu(wire, sizeof wire, rh, got), proto::Reject::None);
+  h.in.reset = reset_from_wire(got);
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Selftest);
+  EXPECT_EQ(h.fw.counters.resets_accepted, 1u);
+  h.in.reset = ResetRequestIn{};
+  ASSERT_GT(h.start(), 0);  // SELFTEST -> WAIT_INPUTS -> RUN
+  // A second FAULT: the old request replayed is refused (the nonce changed).
+  h.last_cycle_us = h.cfg.cycle_budget_us + 1;
+  h.cycle();
+  h.last_cycle_us = 200;
+  ASSERT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_NE(h.out.nonce, got.nonce);
+  h.in.reset = reset_from_wire(got);
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_EQ(h.fw.counters.resets_refused, 1u);
+  h.in.reset = ResetRequestIn{};
 }
 
 }  // namespace

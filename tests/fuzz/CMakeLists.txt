@@ -2,7 +2,7 @@
 # (clang++, -DDZ_BUILD_FUZZ=ON); each links the header-only protocol code, nothing else.
 set(DZ_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
 set(DZ_FUZZ_TARGETS fuzz_robot_state fuzz_speed_command fuzz_human_frame fuzz_diagnostics
-                    fuzz_cobs fuzz_can_reassembly fuzz_receiver)
+                    fuzz_reset_request fuzz_cobs fuzz_can_reassembly fuzz_receiver)
 foreach(t ${DZ_FUZZ_TARGETS})
   add_executable(${t} ${t}.cpp)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})

@@ -54,11 +54,11 @@ def main():
     vec = {}
     for name, hx in re.findall(r'\{"([^"]+)", "([0-9a-f]+)"\}', open(INC).read()):
         vec[name.split(":")[0]] = bytes.fromhex(hx)
-    seeds = {t: [] for t in ("robot_state", "speed_command", "human_frame", "diagnostics", "cobs",
+    seeds = {t: [] for t in ("robot_state", "speed_command", "human_frame", "diagnostics", "reset_request", "cobs",
                              "can_reassembly", "receiver")}
     for k, v in vec.items():
         seeds[{"RS": "robot_state", "SC": "speed_command", "HF": "human_frame",
-               "DG": "diagnostics"}[k[:2]]].append(v)
+               "DG": "diagnostics", "RR": "reset_request"}[k[:2]]].append(v)
     seeds["cobs"] = [cobs(vec["SC-1"]), cobs(vec["RS-2"]), cobs(vec["HF-2"]), cobs(b""),
                      cobs(bytes(range(1, 256)) * 2)]
     offs = {1: 0x10, 2: 0x00, 4: 0x20}

@@ -12,7 +12,7 @@ if [ "${1:-}" = "--no-build" ]; then build=0; shift; fi
 seconds="${1:-20}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(robot_state speed_command human_frame diagnostics cobs
+[ ${#targets[@]} -gt 0 ] || targets=(robot_state speed_command human_frame diagnostics reset_request cobs
                                      can_reassembly receiver)
 if [ "$build" = 1 ]; then
   cmake --preset fuzz >/dev/null
@@ -20,7 +20,7 @@ if [ "$build" = 1 ]; then
 fi
 mkdir -p build/fuzz/artifacts
 # Each target runs single-threaded; FUZZ_PARALLEL of them at a time (default: the core count), so
-# the wall time is about ceil(7 / cores) x SECONDS. The verdict of each is printed in target order.
+# the wall time is about ceil(8 / cores) x SECONDS. The verdict of each is printed in target order.
 parallel_n="${FUZZ_PARALLEL:-$(nproc)}"
 run_one() {
   local t="$1" work="build/fuzz/corpus/$1" log="build/fuzz/$1.log"
@@ -34,7 +34,7 @@ run_one() {
   fi
 }
 running=0
-for t in "${targets[@]}"; do  # bound: the 7 targets (or those named)
+for t in "${targets[@]}"; do  # bound: the 8 targets (or those named)
   rm -f "build/fuzz/$t.verdict"
   run_one "$t" &
   running=$((running + 1))

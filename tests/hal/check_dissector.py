@@ -21,7 +21,8 @@ FIELDS = [
     "dangerzone.sc.echo_robot_sequence", "dangerzone.hf.latency_us",
     "dangerzone.hf.sensor_status", "dangerzone.hf.shape.kind", "dangerzone.hf.shape.radius_um",
     "dangerzone.hf.point.x_um", "dangerzone.dg.cycles", "dangerzone.dg.link.lost",
-    "dangerzone.can.fragment_index", "dangerzone.connection_id",
+    "dangerzone.can.fragment_index", "dangerzone.connection_id", "dangerzone.rr.nonce",
+    "dangerzone.rr.requester_id", "dangerzone.dg.reset_nonce",
 ]
 
 GOOD_RS = {"dangerzone.rs.joint_count": "6", "dangerzone.rs.applied_delta": "32768",
@@ -112,6 +113,13 @@ def main():
                 any(s >= SEVERITY_ERROR for s in sev):
             errors.append(f"spec vector {name!r} (frame {n}): type {got.get('dangerzone.type')}, "
                           f"CRC {got.get('dangerzone.crc.status')}, severities {sev}")
+    rr1 = [n for n, (_, name) in vectors.items() if name.startswith("RR-1")]
+    if not rr1 or rows.get(rr1[0], {}).get("dangerzone.rr.nonce") != "0x6b8b4567" or \
+            rows.get(rr1[0], {}).get("dangerzone.rr.requester_id") != "1":
+        errors.append(f"spec vector RR-1: {rows.get(rr1[0] if rr1 else -1)}")
+    dg3 = [n for n, (_, name) in vectors.items() if name.startswith("DG-3")]
+    if not dg3 or rows.get(dg3[0], {}).get("dangerzone.dg.reset_nonce") != "0xffffffff":
+        errors.append("spec vector DG-3: reset_nonce is not 0xffffffff")
     sc1 = [n for n, (_, name) in vectors.items() if name.startswith("SC-1")]
     if not sc1 or rows.get(sc1[0], {}).get("dangerzone.sc.delta") != "32767":
         errors.append("spec vector SC-1: delta is not floor(0.5 * 65535) = 32767")

@@ -272,9 +272,9 @@ int main(int argc, char** argv) {
     for (const char* h = vec.hex; h[0] != 0 && h[1] != 0; h += 2) {
       b.push_back(static_cast<std::uint8_t>(std::strtoul(std::string(h, 2).c_str(), nullptr, 16)));
     }
-    const std::uint16_t ports[5] = {0, kRobotStatePort, kSpeedCommandPort, kHumanFramePort,
-                                    kDiagnosticsPort};
-    pcap.record(udp_packet(kEphemeral, b.empty() || b[0] > 4 ? 1 : ports[b[0]], b));
+    const std::uint16_t ports[6] = {0, kRobotStatePort, kSpeedCommandPort, kHumanFramePort,
+                                    kDiagnosticsPort, kRobotStatePort};  // ResetRequest: robot link
+    pcap.record(udp_packet(kEphemeral, b.empty() || b[0] > 5 ? 1 : ports[b[0]], b));
     std::printf("vector %d %d %s\n", ++frame, b.empty() ? 0 : b[0], vec.name);
   }
   return 0;

@@ -26,7 +26,7 @@ target_link_libraries(test_protocol_noheap PRIVATE dz_protocol)
 
 # The fuzz targets' seed corpora replayed without libFuzzer (tests/fuzz/replay_main.cpp): the
 # properties of each target hold on every committed input, here and under ASan + UBSan.
-foreach(t robot_state speed_command human_frame diagnostics cobs can_reassembly receiver)
+foreach(t robot_state speed_command human_frame diagnostics reset_request cobs can_reassembly receiver)
   add_executable(fuzz_replay_${t} ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_${t}.cpp
                                   ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
   target_include_directories(fuzz_replay_${t} PRIVATE ${PROJECT_SOURCE_DIR})

@@ -116,7 +116,7 @@ TEST(CanFd, RefusesDuplicatesBadAndStaleFragments) {
   f.id = 0x0FF;  // below the base
   EXPECT_EQ(r.push(f, 5, &complete), Reject::FragmentBad);
   f = a[1];
-  f.id = 0x140;  // above the CAN types
+  f.id = 0x150;  // above the CAN types
   EXPECT_EQ(r.push(f, 6, &complete), Reject::FragmentBad);
   f = a[1];
   f.data[63] = 1;  // non-zero padding

@@ -11,6 +11,7 @@
 #include "firmware/protocol/diagnostics.hpp"
 #include "firmware/protocol/human_frame.hpp"
 #include "firmware/protocol/quantize.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "firmware/protocol/robot_link.hpp"
 #include "tests/protocol/pdu_test_util.hpp"
 
@@ -59,7 +60,11 @@ bool same(const DiagnosticsPdu& a, const DiagnosticsPdu& b) {
          a.last_diagnostic_code == b.last_diagnostic_code && a.cycles == b.cycles &&
          a.state_changes == b.state_changes && a.monitor_trips == b.monitor_trips &&
          a.cycle_time_worst_ns == b.cycle_time_worst_ns &&
-         a.cycle_time_typical_ns == b.cycle_time_typical_ns;
+         a.cycle_time_typical_ns == b.cycle_time_typical_ns && a.reset_nonce == b.reset_nonce;
+}
+bool same(const ResetRequestPdu& a, const ResetRequestPdu& b) {
+  return a.nonce == b.nonce && a.token == b.token && a.requester_id == b.requester_id &&
+         a.reserved == b.reserved;
 }
 
 template <class T>
@@ -80,7 +85,8 @@ void expect_round_trip(const Header& h, const T& p, std::size_t expect_size) {
 TEST(PduSizes, AsDocumented) {
   EXPECT_EQ(kRobotStatePduBytes, 84u);
   EXPECT_EQ(kSpeedCommandPduBytes, 32u);
-  EXPECT_EQ(kDiagnosticsPduBytes, 316u);
+  EXPECT_EQ(kDiagnosticsPduBytes, 320u);
+  EXPECT_EQ(kResetRequestPduBytes, 32u);
   EXPECT_EQ(kHumanFrameMinPduBytes, 28u);
   EXPECT_EQ(kHumanFrameMaxPduBytes, 40988u);
 }
@@ -162,7 +168,7 @@ TEST(HumanFrame, RoundTripEmptyAndAtCapacity) {
 
 TEST(Diagnostics, RoundTripAtExtremes) {
   DiagnosticsPdu d;
-  expect_round_trip(test_header(PduType::Diagnostics), d, 316);
+  expect_round_trip(test_header(PduType::Diagnostics), d, 320);
   d.safety_state = SafetyState::Fault;
   d.last_diagnostic_code = 0xFFFF;
   d.cycles = d.state_changes = d.monitor_trips = d.cycle_time_worst_ns = d.cycle_time_typical_ns =
@@ -171,7 +177,8 @@ TEST(Diagnostics, RoundTripAtExtremes) {
     l.lost = l.watchdog_expiries = 0xFFFFFFFFu;
     for (std::size_t i = 0; i < kRejectSlots; ++i) l.counters[i] = 0xFFFFFFFFu - static_cast<std::uint32_t>(i);
   }
-  expect_round_trip(test_header(PduType::Diagnostics), d, 316);
+  d.reset_nonce = 0xFFFFFFFEu;
+  expect_round_trip(test_header(PduType::Diagnostics), d, 320);
 }
 
 // ---- Every reject reason of the frame and payload checks, each from a crafted input. -----
@@ -393,6 +400,62 @@ TEST(PayloadRejects, Diagnostics) {
   b[kHeaderBytes + 1] = 1;
   reseal(b);
   EXPECT_EQ(decode_pdu(b.data(), b.size(), h, o), Reject::Inconsistent);
+  // A reset nonce outside FAULT (docs/protocol.md 6.2); in FAULT it is accepted.
+  b[kHeaderBytes + 1] = 0;
+  put_u32_le(b.data() + kHeaderBytes + 296, 7);
+  reseal(b);
+  EXPECT_EQ(decode_pdu(b.data(), b.size(), h, o), Reject::Inconsistent);
+  b[kHeaderBytes] = 5;
+  reseal(b);
+  EXPECT_EQ(decode_pdu(b.data(), b.size(), h, o), Reject::None);
+  EXPECT_EQ(o.reset_nonce, 7u);
+}
+
+TEST(ResetRequest, RoundTripAtExtremes) {
+  for (std::uint32_t nonce : {1u, 0x80000000u, 0xFFFFFFFFu}) {
+    for (std::uint32_t token : {0u, 1u, 0xFFFFFFFFu}) {
+      for (std::uint16_t req : {std::uint16_t(1), std::uint16_t(0xFFFF)}) {
+        ResetRequestPdu p;
+        p.nonce = nonce;
+        p.token = token;
+        p.requester_id = req;
+        expect_round_trip(test_header(PduType::ResetRequest, nonce, token, 0x0501, req), p, 32);
+      }
+    }
+  }
+}
+
+TEST(PayloadRejects, ResetRequest) {
+  ResetRequestPdu p;
+  p.nonce = 0x1234;
+  p.token = 0xABCD;
+  p.requester_id = 3;
+  const auto b = encode(test_header(PduType::ResetRequest), p);
+  ASSERT_EQ(b.size(), 32u);
+  Header h;
+  ResetRequestPdu o;
+  auto dec = [&](std::vector<std::uint8_t> x) {
+    reseal(x);
+    return decode_pdu(x.data(), x.size(), h, o);
+  };
+  const std::size_t P = kHeaderBytes;
+  auto e = b;
+  EXPECT_EQ(dec(e), Reject::None);
+  e = b; put_u32_le(e.data() + P, 0);  // nonce 0: never published
+  EXPECT_EQ(dec(e), Reject::FieldRange);
+  e = b; e[P + 8] = 0; e[P + 9] = 0;  // requester 0
+  EXPECT_EQ(dec(e), Reject::FieldRange);
+  e = b; e[P + 10] = 1;  // reserved
+  EXPECT_EQ(dec(e), Reject::Inconsistent);
+  e = b; e[P - 2] = 13; e.insert(e.end() - 4, 0x00);  // payload 13 bytes
+  EXPECT_EQ(dec(e), Reject::LengthMismatch);
+  e = b; e[0] = 6;  // the type after ResetRequest is unknown
+  EXPECT_EQ(dec(e), Reject::UnknownType);
+  e = b; e[0] = static_cast<std::uint8_t>(PduType::SpeedCommand);  // 12 bytes too, other type
+  EXPECT_EQ(dec(e), Reject::WrongType);
+  // The encoder refuses the same PDUs.
+  p.nonce = 0;
+  EXPECT_EQ(encode(test_header(PduType::ResetRequest), p).size(), 0u);
 }
 
 // ---- Directed rounding (quantize.hpp). ------------------------------------------------------

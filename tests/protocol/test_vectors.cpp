@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "firmware/state/reset_token.hpp"
 #include "tests/protocol/vectors.hpp"
 
 namespace dz::proto {
@@ -55,7 +56,7 @@ TEST(SpecVectors, CommittedBytesMatchEncoderAndDocument) {
   ASSERT_EQ(built.size(), sizeof kCommitted / sizeof kCommitted[0]);
   const std::string doc = doc_hex_stream();
   ASSERT_FALSE(doc.empty()) << DZ_PROTOCOL_DOC;
-  int per_type[5] = {};
+  int per_type[6] = {};
   for (std::size_t i = 0; i < built.size(); ++i) {
     EXPECT_EQ(built[i].name, kCommitted[i].name);
     EXPECT_EQ(vectors::hex(built[i].bytes), kCommitted[i].hex) << built[i].name;
@@ -63,9 +64,9 @@ TEST(SpecVectors, CommittedBytesMatchEncoderAndDocument) {
         << built[i].name << " is not in docs/protocol.md appendix A";
     const auto b = unhex(kCommitted[i].hex);
     ASSERT_GE(b.size(), 1u);
-    ++per_type[b[0] % 5];
+    ++per_type[b[0] % 6];
   }
-  for (int t = 1; t <= 4; ++t) EXPECT_GE(per_type[t], 3) << "type " << t;
+  for (int t = 1; t <= 5; ++t) EXPECT_GE(per_type[t], 3) << "type " << t;
 }
 
 // Decodes exactly the committed bytes and checks the decoded values field by field.
@@ -151,6 +152,22 @@ TEST(SpecVectors, DecodeCommittedBytes) {
     EXPECT_EQ(d.links[0].counters[0], 499990u);
     EXPECT_EQ(d.links[0].counters[static_cast<int>(Reject::CrcMismatch)], 4u);
     EXPECT_EQ(d.links[1].watchdog_expiries, 1u);
+  }
+  {
+    const auto b = unhex(kCommitted[14].hex);  // RR-1
+    ResetRequestPdu r;
+    ASSERT_EQ(decode_pdu(b.data(), b.size(), h, r), Reject::None);
+    EXPECT_EQ(h.connection_id, 0x0501);
+    EXPECT_EQ(r.nonce, 0x6B8B4567u);
+    EXPECT_EQ(r.token, fw::reset_token(0x1D5A6C3Eu, 0x6B8B4567u));
+    EXPECT_NE(r.token, fw::reset_token(0x1D5A6C3Eu ^ 1u, 0x6B8B4567u));
+    EXPECT_EQ(r.requester_id, 1);
+  }
+  {
+    const auto b = unhex(kCommitted[13].hex);  // DG-3: in FAULT, with its reset nonce
+    DiagnosticsPdu d;
+    ASSERT_EQ(decode_pdu(b.data(), b.size(), h, d), Reject::None);
+    EXPECT_EQ(d.reset_nonce, 0xFFFFFFFFu);
   }
   // Every committed vector decodes (the generic check of the rest).
   for (const auto& c : kCommitted) {

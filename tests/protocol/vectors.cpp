@@ -1,5 +1,9 @@
 #include "tests/protocol/vectors.hpp"
 
+#include <cstdio>
+
+#include "firmware/state/reset_token.hpp"
+
 namespace dz::proto::vectors {
 
 namespace {
@@ -184,7 +188,7 @@ std::vector<Vector> diagnostics_vectors() {
       }
       s += "}";
     }
-    return s;
+    return s + "; reset_nonce " + std::to_string(d.reset_nonce);
   };
   {
     DiagnosticsPdu d;
@@ -220,9 +224,35 @@ std::vector<Vector> diagnostics_vectors() {
       l.lost = l.watchdog_expiries = 0xFFFFFFFFu;
       for (auto& c : l.counters) c = 0xFFFFFFFFu;
     }
+    d.reset_nonce = 0xFFFFFFFFu;
     const Header h = hdr(0x0401, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFF);
     v.push_back({"DG-3: fault, every counter saturated", text(h, d), enc(h, d)});
   }
+  return v;
+}
+
+// The token is reset_token(config_crc, nonce) of firmware/state/reset_token.hpp (docs/firmware.md
+// "Authenticated reset"); the config CRC is the requester's knowledge, never on the wire.
+std::vector<Vector> reset_request_vectors() {
+  std::vector<Vector> v;
+  auto mk = [&v](const char* name, const Header& h, std::uint32_t config_crc, std::uint32_t nonce,
+                 std::uint16_t requester) {
+    ResetRequestPdu p;
+    p.nonce = nonce;
+    p.token = fw::reset_token(config_crc, nonce);
+    p.requester_id = requester;
+    char tok[64];
+    std::snprintf(tok, sizeof tok, "0x%08x (config_crc 0x%08x)", p.token, config_crc);
+    v.push_back({name,
+                 hdr_text(h) + "; nonce " + std::to_string(p.nonce) + ", token " + tok +
+                     ", requester_id " + std::to_string(p.requester_id),
+                 enc(h, p)});
+  };
+  mk("RR-1: reset of cell 1, requester 1", hdr(0x0501, 1, 7000000, 0x2B11), 0x1D5A6C3Eu, 0x6B8B4567u, 1);
+  mk("RR-2: second attempt, the next nonce", hdr(0x0501, 2, 7250000, 0x2B11), 0x1D5A6C3Eu,
+     fw::next_nonce(0x6B8B4567u, 3500), 1);
+  mk("RR-3: sequence/timestamp at the wrap, extreme fields", hdr(0x0501, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFF),
+     0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFF);
   return v;
 }
 

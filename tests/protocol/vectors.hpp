@@ -10,6 +10,7 @@
 #include "firmware/protocol/diagnostics.hpp"
 #include "firmware/protocol/human_frame.hpp"
 #include "firmware/protocol/quantize.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "firmware/protocol/robot_link.hpp"
 #include "tests/protocol/pdu_test_util.hpp"
 
@@ -40,11 +41,12 @@ std::vector<Vector> robot_state_vectors();
 std::vector<Vector> speed_command_vectors();
 std::vector<Vector> human_frame_vectors();
 std::vector<Vector> diagnostics_vectors();
+std::vector<Vector> reset_request_vectors();
 
 inline std::vector<Vector> all() {
   std::vector<Vector> v;
   for (auto* f : {robot_state_vectors, speed_command_vectors, human_frame_vectors,
-                  diagnostics_vectors}) {
+                  diagnostics_vectors, reset_request_vectors}) {
     for (auto& x : f()) v.push_back(x);
   }
   return v;
