@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/black_channel/link_diag.hpp"
 #include "firmware/black_channel/receiver.hpp"
 #include "firmware/executive/executive.hpp"
 #include "firmware/io/wire_adapter.hpp"
@@ -268,7 +269,11 @@ int main(int argc, char** argv) {
     std::size_t len = proto::encode_pdu(cmd_tx.next(static_cast<std::uint32_t>(now)), cmd, buf, sizeof buf);
     if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors;
     if (out.diag_due) {
-      const proto::DiagnosticsPdu d = fw::diagnostics(g_fw, cfg);
+      proto::DiagnosticsPdu d = fw::diagnostics(g_fw, cfg);
+      // Per PDU, not per cycle: the receivers' own counters (the executive sees one verdict per
+      // cycle and none in FAULT), including their watchdog expiries.
+      bc::fill_link_diag(robot_rx, d.links[0]);
+      bc::fill_link_diag(vision_rx, d.links[1]);
       len = proto::encode_pdu(diag_tx.next(static_cast<std::uint32_t>(now)), d, buf, sizeof buf);
       if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors;
     }

@@ -3,6 +3,7 @@
 dz vision-emu as three processes on 127.0.0.1 with ports picked free.
 
   system_test.py DZFW DZ CONFIG [--only clean|faults] [--clean-seconds S] [--keep DIR]
+                 [--fault-names NAME,NAME...]   (only these rows of FAULTS, and "reset")
 
 1. Clean closed loop, once over UDP and once over CAN over UDP (cannelloni) for the robot link,
    concurrently, S seconds of scenario time (default 28: the human walks in, reaches, leaves): zero referee violations, zero cycle
@@ -20,6 +21,7 @@ def opt(name, default):
 ONLY = opt("--only", "all")
 CLEAN_S = float(opt("--clean-seconds", "28"))
 KEEP = opt("--keep", None)
+FAULT_NAMES = opt("--fault-names", None)
 OUT = KEEP or tempfile.mkdtemp(prefix="dz-system-")
 os.makedirs(OUT, exist_ok=True)
 failures = []
@@ -37,7 +39,7 @@ def free_udp_ports(n):
 
 class Triple:
     """dzfw + robot-emu + vision-emu, all bounded by --max-seconds and a hard kill."""
-    def __init__(self, name, can, seconds, robot_faults=(), vision_faults=()):
+    def __init__(self, name, can, seconds, robot_faults=(), vision_faults=(), robot_args=()):
         self.name, self.seconds = name, seconds
         p_fw_robot, p_emu_robot, p_fw_vision = free_udp_ports(3)
         kind = "cannelloni" if can else "udp"
@@ -56,7 +58,7 @@ class Triple:
                    "--robot-delay-us", "20000", "--vision-delay-us", "40000"],
             "robot": [DZ, "robot-emu", "--link", f"{kind}:127.0.0.1:{p_emu_robot}>127.0.0.1:{p_fw_robot}",
                       "--epoch-us", str(epoch), "--max-seconds", str(seconds + 0.4),
-                      "--trace", self.trace] + faults(robot_faults),
+                      "--trace", self.trace] + faults(robot_faults) + list(robot_args),
             "vision": [DZ, "vision-emu", "--link", f"udp:127.0.0.1:0>127.0.0.1:{p_fw_vision}",
                        "--epoch-us", str(epoch), "--max-seconds", str(seconds + 0.4)] + faults(vision_faults),
         }
@@ -95,7 +97,8 @@ def robot_events(text):
     return [(float(t), kind, code) for t, kind, code in
             re.findall(r"t=([-0-9.]+) rx (stop|run) .*code=(0x[0-9a-f]+)", text)]
 
-# (name, link, kind, at, for, stop bound s, cause, code, reject reason in dzfw's summary)
+# (name, link, kind, stop bound s, cause, code(s), reject reason in dzfw's summary and in the
+# Diagnostics the robot emulator decodes; the first code must also appear in those Diagnostics)
 # Bounds: docs/firmware.md reaction table with the host configuration (robot watchdog 20 ms)
 # plus HOST s of scheduling allowance (processes on a shared 2-core machine wake up to ~20 ms
 # late, and a fault needs up to three of them: emulator, dzfw, emulator); vision: one frame
@@ -105,8 +108,10 @@ INPROCESS_FIRST_STOP, PROFILE_TOL = 5.945, 0.3  # s (dz demo --latency 0.02, dem
 LINK_STOPS_TOLERATED = 20  # log lines naming a link cause after the first RUN (clean runs; 14 seen at load ~4)
 HOST = 0.100
 ROBOT_BOUND = 0.020 + 0.004 + HOST
+VISION_BOUND = 0.084 + 0.0334 + HOST  # vision max age - latency + a period, + one frame period
+VISION_DELAY = 0.070 + 0.0334  # the delay fault's queue passes the 40 ms bound after 70 ms
 FAULTS = [
-    ("crc", "robot", "crc", ROBOT_BOUND, "robot_watchdog", "0x0502", "crc_mismatch"),
+    ("crc", "robot", "crc", ROBOT_BOUND, "robot_watchdog", ("0x0502", "0x0103"), "crc_mismatch"),
     ("repeat", "robot", "repeat", ROBOT_BOUND, "robot_watchdog", "0x0502", "repeated"),
     ("reorder", "robot", "reorder", ROBOT_BOUND, "robot_watchdog", "0x0502", "out_of_order"),
     ("loss", "robot", "loss", ROBOT_BOUND, "robot_watchdog", "0x0502", None),
@@ -116,8 +121,18 @@ FAULTS = [
     ("misaddress", "robot", "misaddress", ROBOT_BOUND, "robot_watchdog", "0x0502", "wrong_connection"),
     ("freeze", "robot", "freeze", ROBOT_BOUND, "robot_watchdog", "0x0502", None),
     ("blind", "vision", "blind", 0.0334 + 0.004 + HOST, "sensor_blind", "0x0501", None),
-    ("stale", "vision", "stale", 0.084 + 0.0334 + HOST, "vision_stale", "0x0500", None),
-    ("vision-loss", "vision", "loss", 0.084 + 0.0334 + HOST, "vision_stale", "0x0500", None),
+    ("stale", "vision", "stale", VISION_BOUND, "vision_stale", "0x0500", None),
+    ("vision-loss", "vision", "loss", VISION_BOUND, "vision_stale", "0x0500", None),
+    # The other seven communication faults on the vision link (the same fault sender): each
+    # refused frame is a missing frame, so the vision age stops (delay: once its growth passes
+    # the 40 ms bound, VISION_DELAY more).
+    ("vision-crc", "vision", "crc", VISION_BOUND, "vision_stale", ("0x0500", "0x0104"), "crc_mismatch"),
+    ("vision-repeat", "vision", "repeat", VISION_BOUND, "vision_stale", "0x0500", "repeated"),
+    ("vision-reorder", "vision", "reorder", VISION_BOUND, "vision_stale", "0x0500", "out_of_order"),
+    ("vision-delay", "vision", "delay", VISION_BOUND + VISION_DELAY, "vision_stale", "0x0500", "delay"),
+    ("vision-foreign", "vision", "foreign", VISION_BOUND, "vision_stale", "0x0500", "session_change"),
+    ("vision-masquerade", "vision", "masquerade", VISION_BOUND, "vision_stale", "0x0500", "wrong_connection"),
+    ("vision-misaddress", "vision", "misaddress", VISION_BOUND, "vision_stale", "0x0500", "wrong_connection"),
 ]
 
 def run_clean():
@@ -161,26 +176,72 @@ def run_clean():
               f"resumed={[e[0] for e in ev if e[1] == 'run' and e[0] > 20.0][:1]} link_stop_lines={link_stops} "
               f"channel2(confirmed,limited,disagree)={c2.groups() if c2 else None}")
 
+def wanted(name):
+    return FAULT_NAMES is None or name in FAULT_NAMES.split(",")
+
+# The authenticated reset over the network (docs/protocol.md 6.2): a robot that ignores delta in a
+# stop opened by a blind window is a latched FAULT (stop not honoured, 1.5 s after the stop); the
+# robot emulator answers the nonce of dzfw's Diagnostics with a ResetRequest (token over the
+# configuration CRC of `dzfw --check-config`); dzfw leaves FAULT and runs again.
+RESET_BLIND, RESET_IGNORE, RESET_AT, RESET_SECONDS = (FAULT_AT, 2.0), (FAULT_AT + 0.1, 1.8), 3.8, 6.0
+
+def reset_triple():
+    out = subprocess.run([DZFW, "--check-config", "--config", CFG], capture_output=True, text=True, timeout=30)
+    m = re.search(r"crc=(0x[0-9a-f]{8})", out.stdout)
+    if not check(out.returncode == 0 and m is not None, f"reset: dzfw --check-config: {out.stdout} {out.stderr}"):
+        return None
+    return Triple("fault-reset", False, RESET_SECONDS,
+                  robot_faults=[("ignore-delta",) + RESET_IGNORE],
+                  vision_faults=[("blind",) + RESET_BLIND],
+                  robot_args=["--reset-at", str(RESET_AT), "--reset-crc", m.group(1)])
+
+def check_reset(t):
+    fw, robot = t.text["fw"], t.text["robot"]
+    # The FAULT is stop_not_honoured by design; on a heavily loaded host a cycle overrun (0x0584)
+    # may come first (seen once at load 9.6): either is a latched FAULT that only the reset leaves.
+    fault = re.search(r"t=([-0-9.]+) state [A-Z_]+ -> FAULT .*fault=(stop_not_honoured|cycle_overrun)", fw)
+    check(fault is not None, f"reset: dzfw did not latch FAULT ({t.logs['fw']})")
+    check(re.search(r"diag state=5 code=0x058[45] .*nonce=0x(?!00000000)", robot) is not None,
+          f"reset: the Diagnostics did not carry FAULT, its code and a nonce ({t.logs['robot']})")
+    acc = re.search(r"t=([-0-9.]+) reset accepted", fw)
+    check(acc is not None and "FAULT -> SELFTEST" in fw, f"reset: dzfw did not accept the reset ({t.logs['fw']})")
+    run = re.search(r"t=([-0-9.]+) state WAIT_INPUTS -> RUN", fw.split("FAULT -> SELFTEST", 1)[-1])
+    check(run is not None, f"reset: dzfw did not run again after the reset ({t.logs['fw']})")
+    ev = robot_events(robot)
+    resumed = [e[0] for e in ev if e[1] == "run" and acc and e[0] > float(acc.group(1))]
+    check(bool(resumed), f"reset: the robot emulator never ran again after the reset ({t.logs['robot']})")
+    print(f"fault reset: FAULT ({fault.group(2) if fault else '-'}) at {fault.group(1) if fault else '-'} s, reset accepted at "
+          f"{acc.group(1) if acc else '-'} s, robot runs again at {resumed[:1]} s")
+
 def run_faults(batch=3):
-    results = []
-    for i in range(0, len(FAULTS), batch):
+    results, rows = [], [r for r in FAULTS if wanted(r[0])]
+    reset = None
+    for i in range(0, max(len(rows), 1), batch):
         ts = []
-        for name, link, kind, bound, cause, code, reason in FAULTS[i:i + batch]:
+        for name, link, kind, bound, cause, code, reason in rows[i:i + batch]:
             f = [(kind, FAULT_AT, FAULT_FOR)]
             ts.append((Triple(f"fault-{name}", False, 5.0,
                               robot_faults=f if link == "robot" else (),
                               vision_faults=f if link == "vision" else ()),
-                       name, bound, cause, code, reason))
+                       name, link, bound, cause, code, reason))
         # ignore-delta needs a stop to disobey: a vision blind window opens the stop.
-        if i == 0:
+        if i == 0 and wanted("ignore-delta"):
             ts.append((Triple("fault-ignore-delta", False, 5.0,
                               robot_faults=[("ignore-delta", FAULT_AT + 0.1, FAULT_FOR)],
                               vision_faults=[("blind", FAULT_AT, FAULT_FOR)]),
-                       "ignore-delta", None, "robot_disobeys", "0x0504", None))
+                       "ignore-delta", "robot", None, "robot_disobeys", "0x0504", None))
+        # The reset run joins the last batch (the fullest batches keep 3 triples).
+        if i + batch >= len(rows) and wanted("reset"):
+            reset = reset_triple()
         for t, *_ in ts:
             t.wait()
+        if reset is not None:
+            reset.wait()
         results += ts
-    for t, name, bound, cause, code, reason in results:
+    if reset is not None:
+        check_reset(reset)
+    for t, name, link, bound, cause, code, reason in results:
+        codes = code if isinstance(code, tuple) else (code,)
         fw, robot = t.text["fw"], t.text["robot"]
         ev = robot_events(robot)
         # Stop requests that begin inside the fault window (first one after the fault starts).
@@ -193,14 +254,22 @@ def run_faults(batch=3):
         recov = runs[0][0] - (FAULT_AT + FAULT_FOR) if runs else None
         check(recov is not None and recov <= 2.5, f"{name}: no recovery within 2.5 s after the fault ({t.logs['fw']})")
         check(re.search(rf"causes=[a-z_,]*{cause}", fw) is not None, f"{name}: cause {cause} not in dzfw's log")
-        check(code in fw, f"{name}: diagnostic code {code} not in dzfw's log")
+        for c in codes:
+            check(c in fw, f"{name}: diagnostic code {c} not in dzfw's log")
+        # The Diagnostics PDUs decoded by the robot emulator carry the fault's code (a line per
+        # change) and, at the end, the link's reject counter of the fault's reason.
+        check(re.search(rf"diag state=\d code={codes[0]} ", robot) is not None,
+              f"{name}: no Diagnostics with code {codes[0]} at the robot emulator ({t.logs['robot']})")
         if reason:
-            check(re.search(rf"robot accepted=.*rejects:.* {reason}=", fw) is not None,
+            check(re.search(rf"{link} accepted=.*rejects:.* {reason}=", fw) is not None,
                   f"{name}: reject reason {reason} not in dzfw's summary")
+            dg = re.search(rf"summary diagnostics=\d+ .*{link}_link\[[^]]* {reason}=(\d+)", robot)
+            check(dg is not None and int(dg.group(1)) > 0,
+                  f"{name}: the last Diagnostics do not count {reason} on the {link} link ({t.logs['robot']})")
         check(summary_value(fw, "overruns") == 0, f"{name}: cycle overruns")
         print(f"fault {name}: stop after {'-' if react is None else f'{react*1e3:.1f} ms'}"
               f" (bound {'T_trip' if bound is None else f'{bound*1e3:.0f} ms'}), recovery "
-              f"{'-' if recov is None else f'{recov:.2f} s'} after clearing, cause {cause} {code}")
+              f"{'-' if recov is None else f'{recov:.2f} s'} after clearing, cause {cause} {'/'.join(codes)}")
 
 t0 = time.monotonic()
 try:
