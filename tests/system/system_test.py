@@ -190,7 +190,7 @@ def reset_triple():
     m = re.search(r"crc=(0x[0-9a-f]{8})", out.stdout)
     if not check(out.returncode == 0 and m is not None, f"reset: dzfw --check-config: {out.stdout} {out.stderr}"):
         return None
-    return Triple("fault-reset", False, RESET_SECONDS,
+    return Triple("fault-reset", True, RESET_SECONDS,  # robot link over CAN (cannelloni): ID 0x140
                   robot_faults=[("ignore-delta",) + RESET_IGNORE],
                   vision_faults=[("blind",) + RESET_BLIND],
                   robot_args=["--reset-at", str(RESET_AT), "--reset-crc", m.group(1)])
