@@ -46,6 +46,9 @@ TEST(FwConfig, CrcDetectsAChangeOfEveryField) {
       [](FwConfig<float>& c) { c.stop_escalation_us++; },
       [](FwConfig<float>& c) { c.diag_period_cycles++; },
       [](FwConfig<float>& c) { c.max_vision_gap++; },
+      [](FwConfig<float>& c) { c.crc_reject_limit++; },
+      [](FwConfig<float>& c) { c.crc_window_us++; },
+      [](FwConfig<float>& c) { c.hold_us[12]++; },
   };
   for (auto e : edits) {
     FwConfig<float> c = base;
@@ -82,6 +85,9 @@ TEST(FwConfig, ConsistencyRulesRefuseBadValues) {
   EXPECT_TRUE(refused([](FwConfig<double>& c) { c.obey_trip_cycles = 0; }));
   EXPECT_TRUE(refused([](FwConfig<double>& c) { c.standstill_tol = 0; }));
   EXPECT_TRUE(refused([](FwConfig<double>& c) { c.diag_period_cycles = 0; }));
+  EXPECT_TRUE(refused([](FwConfig<double>& c) { c.crc_reject_limit = kMaxCrcRejectLimit + 1; }));
+  EXPECT_TRUE(refused([](FwConfig<double>& c) { c.crc_window_us = 999999; }));           // < 1 s
+  EXPECT_TRUE(refused([](FwConfig<double>& c) { c.crc_window_us = 86400000001ull; }));   // > 24 h
   EXPECT_TRUE(refused([](FwConfig<double>& c) { c.safety.braking.Tr = 0.2; }));           // > hold ring
   EXPECT_TRUE(refused([](FwConfig<double>& c) {
     c.safety.braking.mode = BrakingPolicy<double>::Adaptive;
