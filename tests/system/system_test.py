@@ -243,6 +243,15 @@ def run_faults(batch=3):
     for t, name, link, bound, cause, code, reason in results:
         codes = code if isinstance(code, tuple) else (code,)
         fw, robot = t.text["fw"], t.text["robot"]
+        # Precondition: dzfw runs before the fault starts. On an overloaded host (load >= 7 on 2
+        # cores: wake-ups 20-150 ms late restart the startup holds) it may not; the row then fails
+        # with this one line instead of a list of meaningless follow-ups.
+        first_run = re.search(r"t=([-0-9.]+) state WAIT_INPUTS -> RUN", fw)
+        if not check(first_run is not None and float(first_run.group(1)) < FAULT_AT,
+                     f"{name}: host overloaded? dzfw reached RUN only at "
+                     f"{first_run.group(1) if first_run else 'never'} s, after the fault's start at {FAULT_AT} s "
+                     f"(worst_wake_late_us={summary_value(fw, 'worst_wake_late_us')})"):
+            continue
         ev = robot_events(robot)
         # Stop requests that begin inside the fault window (first one after the fault starts).
         stops = [e for e in ev if e[1] == "stop" and FAULT_AT <= e[0] < FAULT_AT + FAULT_FOR + 0.5]
