@@ -38,16 +38,6 @@ BrakingPolicy<double> braking_of(Method m, const Chain& chain, const BaselinePar
   return b;
 }
 
-Status links_of(const Chain& chain, const JV& q, const JV& qd_n, LinkState<double> (&links)[kMaxJoints + 1],
-                std::size_t& nl) {
-  Status st = check_joint_limits(chain, q, qd_n);
-  if (st != Status::Ok) return st;
-  WireModel<double, kMaxJoints> w;
-  st = wire_model(chain, q, qd_n, w);
-  if (st != Status::Ok) return st;
-  return link_states(w, links, nl);
-}
-
 double segment_distance(const LinkState<double>& l, const V3& p) {
   double d2 = 0;
   (void)cf_detail::segment_closest(l.r_a, l.r_b, p, d2);
@@ -61,6 +51,16 @@ void endpoint_q(const LinkState<double>& l, const V3& p, double& q0, double& q1)
 }
 
 }  // namespace
+
+Status links_of(const Chain& chain, const JV& q, const JV& qd_n, LinkState<double> (&links)[kMaxJoints + 1],
+                std::size_t& nl) {
+  Status st = check_joint_limits(chain, q, qd_n);
+  if (st != Status::Ok) return st;
+  WireModel<double, kMaxJoints> w;
+  st = wire_model(chain, q, qd_n, w);
+  if (st != Status::Ok) return st;
+  return link_states(w, links, nl);
+}
 
 const char* method_name(Method m) {
   switch (m) {
@@ -96,6 +96,20 @@ double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
   return costanzo_map(d_sep, speed_scale * c.b_factor * vmax * Tb, c.nu);
 }
 
+BaselineResult search_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
+                            const ObstacleSet<double>& set, const BaselineParams& prm) {
+  if (m != Method::P && m != Method::PA) return fail(Status::InvalidArgument);
+  SearchConfig<double> cfg;
+  cfg.method = ZoneMethod::Analytic;
+  cfg.narrow = NarrowPhase::ClosedForm;  // points; triangles always go through GJK
+  cfg.tolerance = prm.tolerance;
+  cfg.braking = braking_of(m, chain, prm);
+  cfg.compute_separation = false;
+  cfg.exact_per_link = false;
+  const DeltaResult<double> r = delta_search(chain, q, qd_n, set, cfg);
+  return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
+}
+
 BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                             const std::vector<V3>& points, const BaselineParams& prm) {
   if (points.size() > kMaxShapes) return fail(Status::CapacityExceeded);
@@ -108,15 +122,7 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
       const Status st = set->add_point(p);
       if (st != Status::Ok) return fail(st);
     }
-    SearchConfig<double> cfg;
-    cfg.method = ZoneMethod::Analytic;
-    cfg.narrow = NarrowPhase::ClosedForm;
-    cfg.tolerance = prm.tolerance;
-    cfg.braking = braking_of(m, chain, prm);
-    cfg.compute_separation = false;
-    cfg.exact_per_link = false;
-    const DeltaResult<double> r = delta_search(chain, q, qd_n, *set, cfg);
-    return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
+    return search_delta(m, chain, q, qd_n, *set, prm);
   }
   LinkState<double> links[kMaxJoints + 1];
   std::size_t nl = 0;
@@ -154,10 +160,11 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
 
 BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                              const std::vector<V3>& points, const BaselineParams& prm) {
-  if (points.size() > kMaxShapes) return fail(Status::CapacityExceeded);
   // Sound pruning (speed only): a point at distance >= T(1) v_max from every link satisfies
   // |r_os|^2 >= T |r_os| |v_s| >= T r_os . v_s for all s, so its product bound K >= T(1) and it
-  // cannot lower delta* below 1 (closed_form.hpp). The others go to the core's closed form.
+  // cannot lower delta* below 1 (closed_form.hpp). The others go to the core's closed form, in
+  // chunks of kMaxShapes (delta* of a union is the min over its parts), so any number of points
+  // (e.g. a triangle mesh sampled densely) is accepted.
   LinkState<double> links[kMaxJoints + 1];
   std::size_t nl = 0;
   const Status ls = links_of(chain, q, qd_n, links, nl);
@@ -174,11 +181,19 @@ BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV
       }
     }
   }
-  ClosedFormObstacles<double> obs;
-  obs.points = near.data();
-  obs.n_points = near.size();
-  const ClosedFormResult<double> r = closed_form_delta(chain, q, qd_n, obs, braking_of(m, chain, prm));
-  return r.status == Status::Ok ? ok(r.delta, r.limiting_link) : fail(r.status);
+  BaselineResult out;
+  std::size_t k = 0;
+  do {  // bound: near.size() / kMaxShapes + 1 chunks (at least one, for an empty set)
+    ClosedFormObstacles<double> obs;
+    obs.points = near.data() + k;
+    obs.n_points = std::min(kMaxShapes, near.size() - k);
+    const ClosedFormResult<double> r =
+        closed_form_delta(chain, q, qd_n, obs, braking_of(m, chain, prm));
+    if (r.status != Status::Ok) return fail(r.status);
+    if (k == 0 || r.delta < out.delta) out = ok(r.delta, r.limiting_link);
+    k += obs.n_points;
+  } while (k < near.size());
+  return out;
 }
 
 double adaptive_tb(const JV& qd, std::size_t n_joints, const BaselineParams& prm) {

@@ -15,6 +15,7 @@
 #include "safety/core/status.hpp"
 #include "safety/danger_zone/link_state.hpp"
 #include "safety/kinematics/dh_chain.hpp"
+#include "safety/search/obstacle_set.hpp"
 
 namespace dz::sim {
 
@@ -57,12 +58,20 @@ struct BaselineResult {
   int limiting_link{-1};
 };
 
+// The wire model's link states at the nominal state (joint limits checked first).
+Status links_of(const Chain& chain, const JV& q, const JV& qd_n, LinkState<double> (&links)[kMaxJoints + 1],
+                std::size_t& nl);
+
 // Scaling factor of method m at the nominal state; any error -> status != Ok, delta = 0.
 BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                             const std::vector<V3>& points, const BaselineParams& prm);
+// p or pa over any obstacle set of the core (points, triangles, ...): the certified delta-search
+// (analytic round cone, GJK for triangles), no reaction time, braking law of m.
+BaselineResult search_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
+                            const ObstacleSet<double>& set, const BaselineParams& prm);
 // The referee: exact delta* for the braking law of method m (Adaptive for pa, constant T_b
 // otherwise), closed_form_delta of the core (docs/closed-form.md). A method is SAFE at a step iff
-// its delta <= referee_delta(m, ...) (up to kRefereeSlack).
+// its delta <= referee_delta(m, ...) (up to kRefereeSlack). Any number of points.
 BaselineResult referee_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                              const std::vector<V3>& points, const BaselineParams& prm);
 inline constexpr double kRefereeSlack = 1e-9;  // relative + absolute rounding allowance
