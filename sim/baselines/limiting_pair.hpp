@@ -24,14 +24,17 @@ struct PairRatio {
   double speed_factor{1}; // Q(s*) / max_s Q
 };
 PairRatio pair_ratio(const LinkState<double>& l, const V3& p, double Tb);
+// delta*_pair alone (the cheap part of pair_ratio), and its argmin s* (-1: never approached).
+double pair_exact(const LinkState<double>& l, const V3& p, double Tb, double& s_star);
 
-// The pair that limits the exact delta* over all moving links and points, and the overall
-// delta_Z (min over all pairs, which may be another pair). link = -1: no pair below 1.
+// The pair that limits the exact delta* over all moving links and points (link = -1: none below
+// 1), with its PairRatio. Method Z's own delta (method_delta) is the min over all pairs, which may
+// be another pair, so it is <= pair.delta_Z.
 struct LimitingPair {
   Status status{Status::InvalidArgument};
   int link{-1}, point{-1};
   PairRatio pair{};
-  double delta_exact{1}, delta_Z{1};
+  double delta_exact{1};
 };
 LimitingPair limiting_pair(const Chain& chain, const JV& q, const JV& qd_n,
                            const std::vector<V3>& points, double Tb);

@@ -43,7 +43,8 @@ struct Part3Opts {
   long decimate{10};
   double human_x{3.6};
   double t_end{0};  // s, 0 = the whole human script
-  bool triangles{true};  // run the p_tri and pa_tri variants
+  std::string drivers{"p,Z,C,pa,p_tri,pa_tri"};  // the loops to run (comma list)
+  bool tri_referee{true};     // check the traced steps against the sampled triangles too
   std::string path{"bridge"};  // "bridge" or "sweep"
   double bridge_span{0.8};    // m, bridge width (pick to place)
   double bridge_length{1.2};  // m, bridge arc length
@@ -52,7 +53,13 @@ struct Part3Opts {
 };
 
 const double kDurations[] = {1.0, 2.0};
-constexpr int kMaxTriangleGrid = 64;  // subdivisions per triangle edge for the triangle referee
+constexpr int kMaxTriangleGrid = 64;
+const char* const kAllDrivers = "p,Z,C,pa,p_tri,pa_tri";
+
+// Whether the comma list `list` names `name`.
+bool has_driver(const std::string& list, const std::string& name) {
+  return ("," + list + ",").find("," + name + ",") != std::string::npos;
+}  // subdivisions per triangle edge for the triangle referee
 
 std::vector<V3> vertices(const std::vector<Triangle>& tris) {
   std::vector<V3> v;
@@ -135,7 +142,7 @@ RunOutput run_part3(const Part3Opts& o, long run) {
                             {"p_tri", Method::P, true},  {"pa_tri", Method::PA, true}};
   const auto set = std::make_unique<ObstacleSet<double>>();  // 512 shapes: not on the stack
   for (const Driver& drv : drivers) {
-    if (drv.tri && !o.triangles) continue;
+    if (!has_driver(o.drivers, drv.name)) continue;
     const bool p_loop = std::string(drv.name) == "p";
     ScaledTimeController ctl(cycle, o.dt);
     long violations = 0, errors = 0, tri_violations = 0, traced_moving = 0;
@@ -177,7 +184,7 @@ RunOutput run_part3(const Part3Opts& o, long run) {
       ++n;
       if (k % o.decimate == 0 && st.qd_n.squaredNorm() > 0) {
         const double T1 = drv.m == Method::PA ? adaptive_tb(st.qd_n, d.chain.n_joints, prm) : prm.Tb;
-        const BaselineResult rt = referee_delta(
+        const BaselineResult rt = !o.tri_referee ? ref : referee_delta(
             drv.m, d.chain, st.q, st.qd_n,
             triangle_samples(tris, o.tri_spacing, d.chain, st.q, st.qd_n, T1), prm);
         if (rt.status != Status::Ok) ++errors;
@@ -193,7 +200,7 @@ RunOutput run_part3(const Part3Opts& o, long run) {
             limiting.push_back({cell(T), cell(t), cell(long(lp.link)), cell(lp.pair.s_star),
                                 cell(lp.pair.s_closest), cell(long(lp.pair.q_end)),
                                 cell(lp.pair.dist_factor), cell(lp.pair.speed_factor),
-                                cell(lp.delta_exact), cell(lp.pair.delta_Z), cell(lp.delta_Z),
+                                cell(lp.delta_exact), cell(lp.pair.delta_Z), cell(dZ),
                                 cell(dp), cell(ref.delta)});
         }
       }
@@ -315,7 +322,18 @@ Study make_part3(const Json& config) {
   o.decimate = c.get<long>("decimate", o.decimate);
   o.human_x = c.get<double>("human_x", o.human_x);
   o.t_end = c.get<double>("t_end", o.t_end);
-  o.triangles = c.get<bool>("triangles", o.triangles);
+  o.drivers = c.get<std::string>("drivers", o.drivers);
+  o.tri_referee = c.get<bool>("tri_referee", o.tri_referee);
+  {
+    std::size_t b = 0;
+    do {  // bound: the length of the option string
+      const std::size_t e = std::min(o.drivers.find(',', b), o.drivers.size());
+      const std::string name = o.drivers.substr(b, e - b);
+      if (!has_driver(kAllDrivers, name) || name.empty())
+        throw cli::UsageError("part3: unknown driver '" + name + "' (drivers: " + kAllDrivers + ")");
+      b = e + 1;
+    } while (b <= o.drivers.size());
+  }
   o.path = c.get<std::string>("path", o.path);
   o.bridge_span = c.get<double>("bridge_span", o.bridge_span);
   o.bridge_length = c.get<double>("bridge_length", o.bridge_length);

@@ -9,6 +9,7 @@
 #include "safety/kinematics/wire_model.hpp"
 #include "safety/search/closed_form.hpp"
 #include "sim/baselines/baselines.hpp"
+#include "sim/baselines/limiting_pair.hpp"
 
 namespace dz::sim {
 namespace {
@@ -150,6 +151,99 @@ TEST(Baselines, RefereePruningIsExact) {
     }
   }
   EXPECT_GT(limited, 100);
+}
+
+// Any number of points: the referee's chunks of kMaxShapes give the min over the parts.
+TEST(Baselines, RefereeAcceptsMoreThanOneChunk) {
+  Rig r;
+  BaselineParams prm;
+  int limited = 0;
+  for (int it = 0; it < 20; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    std::vector<V3> all, part[3];
+    for (int k = 0; k < 3 * int(kMaxShapes); ++k) {
+      all.push_back(r.point());
+      part[k % 3].push_back(all.back());
+    }
+    const BaselineResult ref = referee_delta(Method::P, r.chain, q, qd, all, prm);
+    ASSERT_EQ(ref.status, Status::Ok);
+    double expect = 1;
+    for (const auto& p : part) expect = std::min(expect, referee_delta(Method::P, r.chain, q, qd, p, prm).delta);
+    EXPECT_EQ(ref.delta, expect) << it;
+    limited += ref.delta < 1 ? 1 : 0;
+  }
+  EXPECT_GT(limited, 10);
+}
+
+// limiting_pair (the Part III analysis): its exact delta* is the core's closed form, method Z's
+// delta is at most the pair's, and for the pair delta_Z / delta* = distance factor x speed factor.
+TEST(LimitingPair, MatchesTheCoreAndTheFactorsMultiply) {
+  Rig r;
+  BaselineParams prm;
+  int active = 0;
+  for (int it = 0; it < 300; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    LinkState<double> l[kMaxJoints + 1];
+    const std::size_t nl = r.links(q, qd, l);
+    std::vector<V3> pts;
+    for (std::size_t k = 0; k < 30; ++k)  // points near a random link, so the constraints are active
+      pts.push_back(l[1 + k % (nl - 1)].r(r.u(r.g)) + 0.4 * (r.point() - V3(0, 0, 1)) / 1.6);
+    const LimitingPair lp = limiting_pair(r.chain, q, qd, pts, prm.Tb);
+    ASSERT_EQ(lp.status, Status::Ok);
+    const BaselineResult ref = referee_delta(Method::P, r.chain, q, qd, pts, prm);
+    const BaselineResult z = method_delta(Method::Z, r.chain, q, qd, pts, prm);
+    EXPECT_NEAR(lp.delta_exact, ref.delta, 1e-9 * (1 + ref.delta)) << it;
+    if (!(lp.delta_exact > 0 && lp.delta_exact < 1)) continue;
+    ++active;
+    const PairRatio& pr = lp.pair;
+    EXPECT_NEAR(pr.delta_Z, pr.delta_exact * pr.dist_factor * pr.speed_factor, 1e-9) << it;
+    EXPECT_LE(pr.dist_factor, 1 + 1e-12);
+    EXPECT_LE(pr.speed_factor, 1 + 1e-12);
+    EXPECT_LE(z.delta, pr.delta_Z);  // Z's own delta: the min over all pairs
+  }
+  EXPECT_GT(active, 100);
+}
+
+// The mechanism behind Part III's sweep: joint 1 alone turns an arm whose links lie in one
+// vertical plane through the joint-1 axis (q4 = q6 = 0), so every link point moves along the same
+// horizontal direction at a speed proportional to its radius rho(s). Eq. 8's speed factor is then
+// rho(s*) / rho(end), and for a point close to the link (d << L, d << rho) the distance factor
+// is ~1.
+TEST(LimitingPair, JointOneSweepLeavesOnlyTheRadiusRatio) {
+  Rig r;
+  const double Tb = 0.2823;
+  int checked = 0, close = 0;
+  for (int it = 0; it < 200; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    q[3] = 0;
+    q[5] = 0;
+    qd.setZero();
+    qd[0] = 2.0;
+    LinkState<double> l[kMaxJoints + 1];
+    const std::size_t nl = r.links(q, qd, l);
+    for (std::size_t i = 1; i < nl; ++i) {
+      const double L = (l[i].r_b - l[i].r_a).norm();
+      if (L < 0.2) continue;
+      // A point 3 cm from the middle of the link, on its moving side.
+      const V3 v = l[i].v(0.5);
+      if (v.norm() < 1e-6) continue;
+      const V3 p = l[i].r(0.5) + 0.03 * v.normalized();
+      const PairRatio pr = pair_ratio(l[i], p, Tb);
+      ASSERT_GE(pr.s_star, 0.0);
+      auto rho = [&](double s) { return l[i].r(s).head<2>().norm(); };
+      EXPECT_NEAR(pr.speed_factor, rho(pr.s_star) / rho(double(pr.q_end)), 1e-6) << it << " " << i;
+      ++checked;
+      // Distance factor ~1 when the point is close compared with the link's length and radius.
+      if (std::min(rho(0.0), rho(1.0)) < 0.3) continue;
+      EXPECT_GT(pr.dist_factor, 0.99) << it << " " << i;
+      ++close;
+    }
+  }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT(close, 50);
 }
 
 TEST(Baselines, CostanzoMapBreakpoints) {

@@ -13,6 +13,7 @@ dz_add_test(test_simloop_loop test_loop.cpp TIMEOUT 120)  # 2.7 s Release, 62 s 
 target_link_libraries(test_simloop_loop PRIVATE dz_sim)
 target_compile_definitions(test_simloop_loop PRIVATE DZ_MOCAP_DIR="${PROJECT_SOURCE_DIR}/sim/data/mocap")
 
-# Small part3 (10 s, one run) and experiments (10 ms) through their Study objects.
-dz_add_test(test_simloop_studies test_studies_loop.cpp TIMEOUT 60)  # 1.0 s Release, 25 s ASan
+# Small part3 (10 s, one run; the eq. 8 analysis on sweep and bridge; p on the triangles) and
+# experiments (10 ms) through their Study objects.
+dz_add_test(test_simloop_studies test_studies_loop.cpp TIMEOUT 120)  # 3.4 s Release
 target_link_libraries(test_simloop_studies PRIVATE dz_sim)
