@@ -28,7 +28,7 @@ struct PairPoly {
 double pair_exact(const LinkState<double>& l, const V3& p, double Tb, double& s_star) {
   const PairPoly f(l, p);
   // Candidates of min P/Q: the ends and the roots of P'Q - PQ' = A s^2 + B s + C (the cubic terms
-  // cancel, facts.md section 2).
+  // cancel: docs/closed-form.md).
   double cand[4] = {0.0, 1.0, -1.0, -1.0};
   const double A = f.p2 * f.c1 - f.p1 * f.c2, B = 2.0 * (f.p2 * f.c0 - f.p0 * f.c2),
                C = f.p1 * f.c0 - f.p0 * f.c1;
