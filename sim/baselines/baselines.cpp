@@ -96,6 +96,20 @@ double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
   return costanzo_map(d_sep, speed_scale * c.b_factor * vmax * Tb, c.nu);
 }
 
+double costanzo_delta_at(const LinkState<double>& l, double d_sep, const BaselineParams& prm) {
+  const double di = costanzo_link_delta(l, d_sep, prm.Tb, prm.costanzo);
+  if (prm.costanzo.speed != CostanzoSpeed::Scaled || !(di < 1.0)) return di;
+  // Largest delta with delta <= map(d, delta S^n): g(delta) = map(d, delta S^n) - delta is
+  // decreasing (map is non-increasing in S), so bisect on its sign; lo stays feasible.
+  double lo = di, hi = 1.0;
+  for (int k = 0; k < kCostanzoBisection; ++k) {  // bound: kCostanzoBisection
+    const double mid = 0.5 * (lo + hi);
+    if (costanzo_link_delta(l, d_sep, prm.Tb, prm.costanzo, mid) >= mid) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
 BaselineResult search_delta(Method m, const Chain& chain, const JV& q, const JV& qd_n,
                             const ObstacleSet<double>& set, const BaselineParams& prm) {
   if (m != Method::P && m != Method::PA) return fail(Status::InvalidArgument);
@@ -137,18 +151,7 @@ BaselineResult method_delta(Method m, const Chain& chain, const JV& q, const JV&
     } else {
       double d_sep = std::numeric_limits<double>::infinity();
       for (const V3& p : points) d_sep = std::min(d_sep, segment_distance(links[i], p));
-      di = costanzo_link_delta(links[i], d_sep, prm.Tb, prm.costanzo);
-      if (prm.costanzo.speed == CostanzoSpeed::Scaled && di < 1.0) {
-        // Largest delta with delta <= map(d, delta S^n): g(delta) = map(d, delta S^n) - delta is
-        // decreasing (map is non-increasing in S), so bisect on its sign; lo stays feasible.
-        double lo = di, hi = 1.0;
-        for (int k = 0; k < kCostanzoBisection; ++k) {  // bound: kCostanzoBisection
-          const double mid = 0.5 * (lo + hi);
-          if (costanzo_link_delta(links[i], d_sep, prm.Tb, prm.costanzo, mid) >= mid) lo = mid;
-          else hi = mid;
-        }
-        di = lo;
-      }
+      di = costanzo_delta_at(links[i], d_sep, prm);
     }
     if (di < out.delta) {
       out.delta = di;

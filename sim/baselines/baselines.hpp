@@ -86,6 +86,8 @@ double zanchettin_link_delta(const LinkState<double>& l, const V3& p, double Tb)
 double costanzo_link_delta(const LinkState<double>& l, double d_sep, double Tb,
                            const CostanzoParams& c, double speed_scale = 1.0);
 double costanzo_map(double d_sep, double S, double nu);  // Fig. 8
+// Method C's delta for one moving link at separation d_sep (the fixed point for Scaled speed).
+double costanzo_delta_at(const LinkState<double>& l, double d_sep, const BaselineParams& prm);
 
 // ---- Zones for volumes (Part II), at delta = 1 ----
 // T_b of eq. 14 at qd (no reaction time): max_i |qd_i| / qdd_max_i.

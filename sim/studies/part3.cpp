@@ -9,11 +9,12 @@
 //            sees the same obstacles: the mesh's 204 vertices (p: the core's delta-search).
 //   Fig. 16: delta_p drives; the would-be delta_Z and delta_C are computed alongside.
 //   Variants: pa on the vertices, and p_tri / pa_tri: our search against the 340 TRIANGLES
-//            themselves (analytic round cone + GJK, the paper's own representation of the human).
+//            themselves (analytic round cone + GJK, the paper's own representation of the human);
+//            Z_tri / C_tri: eq. 8 and Costanzo extended to triangles (triangle_baselines.hpp, ours).
 //   Analysis: in the p loop, the (link, vertex) pair limiting the exact delta* and where on the
 //            link it binds (limiting_pair.hpp): why delta_Z ~ delta_p on the sweep.
 // Referee per step: the exact closed-form delta* for the mesh vertices (baselines.hpp
-// referee_delta); violation iff the driving method's delta exceeds it. For p_tri and pa_tri this
+// referee_delta); violation iff the driving method's delta exceeds it. For the _tri drivers this
 // is a necessary check only (the vertices lie on the triangles); the core's search is conservative
 // against the triangles by construction (round cone contains the zone, GJK exact).
 #include <algorithm>
@@ -24,6 +25,7 @@
 
 #include "sim/baselines/baselines.hpp"
 #include "sim/baselines/limiting_pair.hpp"
+#include "sim/baselines/triangle_baselines.hpp"
 #include "sim/loop/demo_scenario.hpp"
 #include "sim/plant/bridge_path.hpp"
 #include "sim/plant/repeated_trajectory.hpp"
@@ -43,7 +45,7 @@ struct Part3Opts {
   long decimate{10};
   double human_x{3.6};
   double t_end{0};  // s, 0 = the whole human script
-  std::string drivers{"p,Z,C,pa,p_tri,pa_tri"};  // the loops to run (comma list)
+  std::string drivers{"p,Z,C,pa,p_tri,pa_tri,Z_tri,C_tri"};  // the loops to run (comma list)
   bool tri_referee{true};     // check the traced steps against the sampled triangles too
   std::string path{"bridge"};  // "bridge" or "sweep"
   double bridge_span{0.8};    // m, bridge width (pick to place)
@@ -54,7 +56,7 @@ struct Part3Opts {
 
 const double kDurations[] = {1.0, 2.0};
 constexpr int kMaxTriangleGrid = 64;
-const char* const kAllDrivers = "p,Z,C,pa,p_tri,pa_tri";
+const char* const kAllDrivers = "p,Z,C,pa,p_tri,pa_tri,Z_tri,C_tri";
 
 // Whether the comma list `list` names `name`.
 bool has_driver(const std::string& list, const std::string& name) {
@@ -139,7 +141,8 @@ RunOutput run_part3(const Part3Opts& o, long run) {
   };
   const Driver drivers[] = {{"p", Method::P, false},     {"Z", Method::Z, false},
                             {"C", Method::C, false},     {"pa", Method::PA, false},
-                            {"p_tri", Method::P, true},  {"pa_tri", Method::PA, true}};
+                            {"p_tri", Method::P, true},  {"pa_tri", Method::PA, true},
+                            {"Z_tri", Method::Z, true},  {"C_tri", Method::C, true}};
   const auto set = std::make_unique<ObstacleSet<double>>();  // 512 shapes: not on the stack
   for (const Driver& drv : drivers) {
     if (!has_driver(o.drivers, drv.name)) continue;
@@ -161,7 +164,11 @@ RunOutput run_part3(const Part3Opts& o, long run) {
         ok = ok && r.status == Status::Ok;
         return r.delta;
       };
-      if (drv.tri) {
+      if (drv.tri && (drv.m == Method::Z || drv.m == Method::C)) {
+        const BaselineResult r = method_delta_triangles(drv.m, d.chain, st.q, st.qd_n, tris, prm);
+        ok = ok && r.status == Status::Ok;
+        delta = r.delta;
+      } else if (drv.tri) {
         set->clear();
         for (const Triangle& tr : tris)
           if (set->add_triangle(tr.v[0], tr.v[1], tr.v[2]) != Status::Ok) ok = false;

@@ -10,6 +10,7 @@
 #include "safety/search/closed_form.hpp"
 #include "sim/baselines/baselines.hpp"
 #include "sim/baselines/limiting_pair.hpp"
+#include "sim/baselines/triangle_baselines.hpp"
 
 namespace dz::sim {
 namespace {
@@ -244,6 +245,67 @@ TEST(LimitingPair, JointOneSweepLeavesOnlyTheRadiusRatio) {
   }
   EXPECT_GT(checked, 200);
   EXPECT_GT(close, 50);
+}
+
+// Segment-triangle distance against a dense sampling of both, and 0 for a crossing segment.
+TEST(TriangleBaselines, SegmentTriangleDistance) {
+  Rig r;
+  for (int it = 0; it < 60; ++it) {
+    Triangle t;
+    for (auto& v : t.v) v = 0.3 * r.point();
+    const V3 a = 0.3 * r.point(), b = 0.3 * r.point();
+    double brute = 1e300;
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; i + j <= 40; ++j) {
+        const V3 x = t.v[0] + (i / 40.0) * (t.v[1] - t.v[0]) + (j / 40.0) * (t.v[2] - t.v[0]);
+        for (int k = 0; k <= 100; ++k) brute = std::min(brute, (a + (k / 100.0) * (b - a) - x).norm());
+      }
+    const double d = segment_triangle_distance(a, b, t);
+    EXPECT_LE(d, brute + 1e-12) << it;          // never above a sampled pair
+    EXPECT_GE(d, brute - 0.03) << it;           // and within the sampling resolution
+  }
+  Triangle t;
+  t.v[0] = V3(0, 0, 0); t.v[1] = V3(1, 0, 0); t.v[2] = V3(0, 1, 0);
+  EXPECT_EQ(segment_triangle_distance(V3(0.2, 0.2, -1), V3(0.2, 0.2, 1), t), 0.0);
+  EXPECT_DOUBLE_EQ(segment_triangle_distance(V3(0.2, 0.2, 0.5), V3(0.3, 0.2, 0.5), t), 0.5);
+}
+
+// Z on triangles is sufficient: never above the exact delta* against points sampled on them,
+// and never above Z on the triangles' vertices alone.
+TEST(TriangleBaselines, ZOnTrianglesIsConservative) {
+  Rig r;
+  BaselineParams prm;
+  int active = 0;
+  for (int it = 0; it < 150; ++it) {
+    JV q, qd;
+    r.state(q, qd);
+    LinkState<double> l[kMaxJoints + 1];
+    const std::size_t nl = r.links(q, qd, l);
+    std::vector<Triangle> tris;
+    std::vector<V3> samples, verts;
+    for (std::size_t k = 0; k < 6; ++k) {
+      Triangle t;
+      const V3 c = l[1 + k % (nl - 1)].r(r.u(r.g)) + 0.4 * (r.point() - V3(0, 0, 1)) / 1.6;
+      for (auto& v : t.v) v = c + 0.1 * (r.point() - V3(0, 0, 1)) / 1.6;
+      tris.push_back(t);
+      for (const auto& v : t.v) verts.push_back(v);
+      for (int i = 0; i <= 10; ++i)
+        for (int j = 0; i + j <= 10; ++j)
+          samples.push_back(t.v[0] + (i / 10.0) * (t.v[1] - t.v[0]) + (j / 10.0) * (t.v[2] - t.v[0]));
+    }
+    const BaselineResult zt = method_delta_triangles(Method::Z, r.chain, q, qd, tris, prm);
+    const BaselineResult ct = method_delta_triangles(Method::C, r.chain, q, qd, tris, prm);
+    ASSERT_EQ(zt.status, Status::Ok);
+    ASSERT_EQ(ct.status, Status::Ok);
+    const BaselineResult ref = referee_delta(Method::Z, r.chain, q, qd, samples, prm);
+    const BaselineResult zv = method_delta(Method::Z, r.chain, q, qd, verts, prm);
+    EXPECT_LE(zt.delta, ref.delta * (1 + kRefereeSlack) + kRefereeSlack) << it;
+    EXPECT_LE(zt.delta, zv.delta + 1e-12) << it;
+    active += zt.delta < 1 ? 1 : 0;
+  }
+  EXPECT_GT(active, 50);
+  EXPECT_EQ(method_delta_triangles(Method::P, r.chain, JV::Zero(), JV::Zero(), {}, prm).status,
+            Status::InvalidArgument);
 }
 
 TEST(Baselines, CostanzoMapBreakpoints) {

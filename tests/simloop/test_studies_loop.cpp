@@ -112,19 +112,20 @@ TEST(Part3Small, EqEightLosesThroughTheSpeedFactorOnTheBridgeNotOnTheSweep) {
   EXPECT_LT(legs_gain[0], legs_gain[1]);  // p gains more over Z on the bridge
 }
 
-// p against the 340 triangles themselves: zero violations by both referees, while p on
-// the vertices alone lets links pass between them (violations against the sampled triangles).
+// p and Z (eq. 8 extended to triangles) against the 340 triangles themselves: zero violations by
+// both referees, while p on the vertices alone lets links pass between them (violations against
+// the sampled triangles).
 TEST(Part3Small, TrianglesAreSafeVerticesAreNot) {
   Json cfg;
   cfg["t_end"] = 8.0;
   cfg["dt"] = kAnalysisDt;
   cfg["decimate"] = DZ_LOOP_SANITIZED ? 1 : 2;
-  cfg["drivers"] = "p,p_tri";  // pa_tri: the same search with eq. 14 (full run, docs/reproduction.md)
+  cfg["drivers"] = "p,p_tri,Z_tri";  // pa_tri, C_tri: the full run (docs/reproduction.md)
   const Study s = make_part3(cfg);
   RunRng rng(1, 0);
   const RunOutput out = s.run(0, rng);
   const TableSpec& m = s.tables[1];
-  ASSERT_EQ(out.tables[1].size(), 2u);
+  ASSERT_EQ(out.tables[1].size(), 3u);
   for (const CsvRow& r : out.tables[1]) {
     const std::string method = r[std::size_t(m.column("method"))];
     auto num = [&](const char* c) { return std::stod(r[std::size_t(m.column(c))]); };
