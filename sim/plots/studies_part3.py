@@ -44,7 +44,7 @@ for fig_name, title, methods in (
         ax[k].set_ylabel(r"$\delta$ [-], T = %s s" % T)
         ax[k].set_ylim(-0.05, 1.1)
         if ax[k].get_legend_handles_labels()[0]:
-            ax[k].legend(fontsize=8, loc="lower left", ncol=3)
+            ax[k].legend(fontsize=8, loc="lower right", ncol=3)  # all methods are at 1 there
     ax[1].set_xlabel("time [s]")
     ax[0].set_title(title, fontsize=10)
     fig.tight_layout()
