@@ -29,11 +29,21 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.cpp APPEND PRO
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/studies/part3.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              DZ_PART3_MOCAP="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap/cmu_131_01_start_walk_stop.bvh")
 # dzfw: the firmware as a host process, and the emulators' link layer (docs/firmware.md "dzfw").
-add_executable(dzfw ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/config_file.cpp)
-target_link_libraries(dzfw PRIVATE dz_firmware dz_hal_host)
+# dz_fwhost: dzfw's link side (fw_host) and configuration file, shared with `dz fw-sim`.
+add_library(dz_fwhost STATIC ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/fw_host.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/config_file.cpp)
+target_link_libraries(dz_fwhost PUBLIC dz_firmware dz_hal_host)
+target_compile_options(dz_fwhost PRIVATE ${DZ_WARNINGS})
+add_executable(dzfw ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/main.cpp)
+target_link_libraries(dzfw PRIVATE dz_fwhost)
 target_compile_options(dzfw PRIVATE ${DZ_WARNINGS})
-file(GLOB DZ_EMU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/emu/*.cpp)
-target_sources(dz PRIVATE ${DZ_EMU_SOURCES})
-target_link_libraries(dz PRIVATE dz_firmware dz_hal_host)
+# dz_fwsim: the emulators' models (sim/emu) and `dz fw-sim`'s closed loop (docs/firmware.md "fw-sim").
+add_library(dz_fwsim STATIC ${CMAKE_CURRENT_SOURCE_DIR}/emu/faults.cpp ${CMAKE_CURRENT_SOURCE_DIR}/emu/robot_model.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/emu/vision_model.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fwsim/fw_sim.cpp)
+target_link_libraries(dz_fwsim PUBLIC dz_sim dz_fwhost)
+target_compile_options(dz_fwsim PRIVATE ${DZ_WARNINGS})
+target_sources(dz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp)
+target_link_libraries(dz PRIVATE dz_fwsim)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dz/fwsim_cmd.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")

@@ -44,5 +44,8 @@ const char* robot_emu_usage();
 int run_robot_emu(const std::vector<std::string>& argv);
 const char* vision_emu_usage();
 int run_vision_emu(const std::vector<std::string>& argv);
+// dz fw-sim (fwsim_cmd.cpp, docs/firmware.md "fw-sim")
+const char* fwsim_usage();
+int run_fwsim(const std::vector<std::string>& argv);
 
 }  // namespace dz::cli

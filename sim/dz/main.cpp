@@ -46,6 +46,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "sim") return dz::cli::run_sim(rest);
   if (cmd == "robot-emu") return dz::cli::run_robot_emu(rest);
   if (cmd == "vision-emu") return dz::cli::run_vision_emu(rest);
+  if (cmd == "fw-sim") return dz::cli::run_fwsim(rest);
   std::fprintf(stderr, "dz: error: unknown command '%s' (see dz --help)\n", cmd.c_str());
   return dz::cli::kExitUsage;
 }

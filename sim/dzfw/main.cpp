@@ -12,13 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "firmware/black_channel/receiver.hpp"
 #include "firmware/executive/executive.hpp"
-#include "firmware/io/wire_adapter.hpp"
-#include "firmware/protocol/diagnostics.hpp"
-#include "firmware/protocol/human_frame.hpp"
 #include "hal/host/posix_clock.hpp"
 #include "sim/dzfw/config_file.hpp"
+#include "sim/dzfw/fw_host.hpp"
 #include "sim/emu/link_io.hpp"
 
 namespace {
@@ -39,46 +36,9 @@ const char* kUsage =
     "                  black-channel delay-growth bounds (docs/protocol.md 8.1: 1000, 20000)\n"
     "exit: 0 clean stop, 1 runtime failure, 2 usage or configuration error\n";
 
-const char* state_name(dz::fw::SafetyState s) {
-  switch (s) {
-    case dz::fw::SafetyState::Boot: return "BOOT";
-    case dz::fw::SafetyState::Selftest: return "SELFTEST";
-    case dz::fw::SafetyState::WaitInputs: return "WAIT_INPUTS";
-    case dz::fw::SafetyState::Run: return "RUN";
-    case dz::fw::SafetyState::ProtectiveStop: return "PROTECTIVE_STOP";
-    case dz::fw::SafetyState::Fault: return "FAULT";
-  }
-  return "?";
-}
-const char* kCauseNames[dz::fw::kStopCauseCount] = {
-    "vision_stale", "sensor_blind", "robot_watchdog", "human_in_zone", "robot_disobeys",
-    "channels_disagree", "core_error", "joint_limits", "sequence_gap", "actual_zone",
-    "controller_fault"};
-const char* kFaultNames[dz::fw::kFaultCauseCount] = {
-    "none", "selftest_config_crc", "selftest_kat", "runtime_config_crc", "cycle_overrun",
-    "stop_not_honoured", "time_went_backwards"};
-
-std::string causes_text(std::uint32_t bits) {
-  std::string s;
-  for (std::size_t i = 0; i < dz::fw::kStopCauseCount; ++i)
-    if (bits & (1u << i)) s += (s.empty() ? "" : ",") + std::string(kCauseNames[i]);
-  return s.empty() ? "none" : s;
-}
-
-std::string rejects_text(const std::uint32_t* r) {
-  std::string s;
-  for (std::size_t i = 1; i < dz::fw::kRejectReasonSlots; ++i)
-    if (r[i] != 0)
-      s += " " + std::string(dz::proto::to_string(static_cast<dz::proto::Reject>(i))) + "=" +
-           std::to_string(r[i]);
-  return s.empty() ? " none" : s;
-}
-
-// Static storage, as on the target (FwState ~70 kB, a HumanFrame PDU ~40 kB).
+// Static storage, as on the target (FwState ~70 kB).
 dz::fw::FwState<float> g_fw;
 dz::fw::CycleInputs<float> g_in;
-dz::proto::HumanFramePdu g_frame;
-std::uint8_t g_rx[dz::proto::kMaxPduBytes];
 
 std::uint64_t thread_cpu_us() {
   timespec ts{};
@@ -136,42 +96,20 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
-  const std::uint16_t c16 = static_cast<std::uint16_t>(cell);
-  bc::LinkConfig rc;  // docs/protocol.md 8.1
-  rc.connection_id = static_cast<std::uint16_t>(0x0100 + c16);
-  rc.type = proto::PduType::RobotState;
-  // The receivers' watchdogs are one period longer than the executive's: a black-channel resync
-  // (a new session after the watchdog, docs/protocol.md 8.2) always follows a protective stop.
-  rc.watchdog_us = static_cast<std::uint32_t>(cfg.robot_watchdog_us + cfg.period_us);
-  rc.max_sequence_gap = cfg.max_robot_gap;
-  rc.max_delay_growth_us = robot_delay_us;
-  rc.clock_drift_ppm = 200;
-  bc::LinkConfig vc;
-  vc.connection_id = static_cast<std::uint16_t>(0x0300 + c16);
-  vc.type = proto::PduType::HumanFrame;
-  vc.watchdog_us = static_cast<std::uint32_t>(cfg.vision_max_age_us + cfg.period_us);
-  vc.max_sequence_gap = cfg.max_vision_gap;
-  vc.max_delay_growth_us = vision_delay_us;
-  vc.clock_drift_ppm = 200;
-  bc::LinkRx robot_rx(rc), vision_rx(vc);
-
   hal::host::PosixMonotonicClock clock;
   hal::MonotonicTime t;
   if (clock.now(t) != hal::Status::Ok) return 1;
   const std::uint64_t t0 = t.us;
   const double tlog0 = epoch_us != 0 ? double(epoch_us) : double(t0);
   const std::uint16_t session = static_cast<std::uint16_t>((t0 ^ (t0 >> 16)) % 0xFFFE + 1);
-  bc::LinkTx cmd_tx{static_cast<std::uint16_t>(0x0200 + c16), session, 1};
-  bc::LinkTx diag_tx{static_cast<std::uint16_t>(0x0400 + c16), session, 1};
+  fwhost::FwLinks links(cfg, fwhost::FwLinkOptions{cell, robot_delay_us, vision_delay_us, session});
   std::printf("dzfw: start robot=%s vision=%s config=%s crc=0x%08x period_us=%llu budget_us=%llu mlock=%d\n",
               robot_spec.c_str(), vision_spec.c_str(), config_path.empty() ? "(default)" : config_path.c_str(),
               cfg.crc, static_cast<unsigned long long>(cfg.period_us),
               static_cast<unsigned long long>(cfg.cycle_budget_us), locked ? 1 : 0);
 
-  fw::Micros last_cycle_us = 0, robot_time = 0;
-  std::uint64_t deadline = t0, late = 0, worst_wake_late = 0, send_errors = 0;
-  fw::SafetyState state = fw::SafetyState::Boot;
-  std::uint32_t causes = 0;
+  fw::Micros last_cycle_us = 0;
+  std::uint64_t deadline = t0, late = 0, worst_wake_late = 0;
   std::uint64_t cycles = 0;
   const std::uint64_t end_us = max_seconds > 0 ? t0 + static_cast<std::uint64_t>(max_seconds * 1e6) : 0;
   while (!g_stop) {
@@ -180,40 +118,7 @@ int main(int argc, char** argv) {
     if (end_us != 0 && now >= end_us) break;
     if (now > deadline) worst_wake_late = std::max<std::uint64_t>(worst_wake_late, now - deadline);
     // 1-2: poll and decode the links through the black channel.
-    g_in.robot = fw::RobotStateIn<float>{};
-    g_in.vision.rx = fw::RxVerdict::None;
-    g_in.reset = fw::ResetRequestIn{};
-    std::size_t n = 0;
-    for (int k = 0; k < 16 && robot.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 16 PDUs
-      proto::Header h;
-      proto::RobotStatePdu p;
-      robot_rx.poll(now);
-      const bool resync = robot_rx.state != bc::LinkState::Alive;
-      const proto::Reject r = bc::receive(robot_rx, g_rx, n, now, h, p);
-      fw::RobotStateIn<float> ri;
-      if (r == proto::Reject::None) {
-        robot_time = robot_time == 0 ? h.timestamp_us : fw::unwrap_us(robot_time, h.timestamp_us);
-        if (fw::robot_from_wire(p, h.sequence, robot_time, ri) == proto::Reject::None) {
-          ri.resync = resync || g_in.robot.resync;
-          g_in.robot = ri;
-        }
-      } else if (g_in.robot.rx != fw::RxVerdict::Accepted) {
-        g_in.robot.rx = fw::RxVerdict::Rejected;
-        g_in.robot.reject_reason = static_cast<std::uint8_t>(r);
-      }
-    }
-    for (int k = 0; k < 4 && vision.receive(g_rx, sizeof g_rx, n, now); ++k) {  // bound: 4 frames
-      proto::Header h;
-      vision_rx.poll(now);
-      const bool resync = vision_rx.state != bc::LinkState::Alive;
-      const proto::Reject r = bc::receive(vision_rx, g_rx, n, now, h, g_frame);
-      const proto::Reject m = r == proto::Reject::None ? fw::vision_from_wire(g_frame, h.sequence, g_in.vision) : r;
-      if (m == proto::Reject::None) g_in.vision.resync = resync;
-      if (m != proto::Reject::None && g_in.vision.rx != fw::RxVerdict::Accepted) {
-        g_in.vision.rx = fw::RxVerdict::Rejected;
-        g_in.vision.reject_reason = static_cast<std::uint8_t>(m);
-      }
-    }
+    links.poll(robot, vision, now, g_in);
     // 3-6: the executive.
     const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);
@@ -224,24 +129,8 @@ int main(int argc, char** argv) {
     last_cycle_us = thread_cpu_us() - cpu0;
     ++cycles;
     // 7: encode and send.
-    std::uint8_t buf[proto::kDiagnosticsPduBytes];
-    const proto::SpeedCommandPdu cmd = fw::command_to_wire(out.cmd);
-    std::size_t len = proto::encode_pdu(cmd_tx.next(static_cast<std::uint32_t>(now)), cmd, buf, sizeof buf);
-    if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors;
-    if (out.diag_due) {
-      const proto::DiagnosticsPdu d = fw::diagnostics(g_fw, cfg);
-      len = proto::encode_pdu(diag_tx.next(static_cast<std::uint32_t>(now)), d, buf, sizeof buf);
-      if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors;
-    }
-    if (out.state != state || (out.state == fw::SafetyState::ProtectiveStop && out.causes != causes)) {
-      std::printf("t=%.3f state %s -> %s causes=%s code=0x%04x fault=%s delta=%.4f\n",
-                  (double(now) - tlog0) * 1e-6, state_name(state), state_name(out.state),
-                  causes_text(out.causes).c_str(), out.cmd.diag_code,
-                  kFaultNames[static_cast<std::size_t>(out.fault) % fw::kFaultCauseCount],
-                  double(out.cmd.delta));
-      state = out.state;
-      causes = out.causes;
-    }
+    links.send(robot, g_fw, out, now);
+    links.log_change(stdout, out, (double(now) - tlog0) * 1e-6);
     if (clock.now(t) != hal::Status::Ok) return 1;
     // Absolute deadlines: the next period boundary; missed boundaries are counted, not queued.
     deadline += cfg.period_us;
@@ -256,24 +145,12 @@ int main(int argc, char** argv) {
   std::printf("dzfw: summary cycles=%llu state=%s state_changes=%u monitor_trips=%u overruns=%u "
               "missed_periods=%llu worst_wake_late_us=%llu worst_cycle_us=%llu mean_cycle_us=%.1f "
               "send_errors=%llu last_code=0x%04x\n",
-              static_cast<unsigned long long>(cycles), state_name(state), c.state_changes,
+              static_cast<unsigned long long>(cycles), fwhost::state_name(links.state()), c.state_changes,
               c.monitor_trips, c.overruns, static_cast<unsigned long long>(late),
               static_cast<unsigned long long>(worst_wake_late),
               static_cast<unsigned long long>(c.cycle_worst_us),
               c.cycle_samples ? double(c.cycle_sum_us) / c.cycle_samples : 0.0,
-              static_cast<unsigned long long>(send_errors), g_fw.diag_code);
-  std::string ep;
-  for (std::size_t i = 0; i < fw::kStopCauseCount; ++i)
-    if (c.cause_episodes[i]) ep += " " + std::string(kCauseNames[i]) + "=" + std::to_string(c.cause_episodes[i]);
-  std::printf("dzfw: summary cause_episodes:%s\n", ep.empty() ? " none" : ep.c_str());
-  // Every PDU's verdict, from the black-channel receivers (the executive counts one per cycle).
-  std::printf("dzfw: summary robot accepted=%u lost=%u watchdog_expiries=%u rejects:%s\n",
-              robot_rx.counters.n[0], robot_rx.lost, robot_rx.watchdog_expiries,
-              rejects_text(robot_rx.counters.n).c_str());
-  std::printf("dzfw: summary vision accepted=%u lost=%u watchdog_expiries=%u rejects:%s\n",
-              vision_rx.counters.n[0], vision_rx.lost, vision_rx.watchdog_expiries,
-              rejects_text(vision_rx.counters.n).c_str());
-  std::printf("dzfw: summary channel2 confirmed=%u limited=%u disagree=%u fault=%u\n", c.c2_verdicts[0],
-              c.c2_verdicts[1], c.c2_verdicts[2], c.c2_verdicts[3]);
+              static_cast<unsigned long long>(links.send_errors()), g_fw.diag_code);
+  links.print_summary(stdout, c);
   return 0;
 }

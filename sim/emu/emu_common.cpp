@@ -15,7 +15,9 @@ namespace dz::emu {
 volatile std::sig_atomic_t g_emu_stop = 0;
 namespace {
 void on_signal(int) { g_emu_stop = 1; }
-double num(const cli::Args& a, const std::string& k, double fallback, double lo, double hi) {
+}  // namespace
+
+double number_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi) {
   if (!a.has(k)) return fallback;
   const std::string v = a.get(k, "");
   char* e = nullptr;
@@ -25,6 +27,8 @@ double num(const cli::Args& a, const std::string& k, double fallback, double lo,
                           std::to_string(hi) + "], got '" + v + "'");
   return x;
 }
+
+namespace {
 std::vector<std::string> all(const cli::Args& a, const std::string& k) {
   std::vector<std::string> v;
   for (const auto& kv : a.options)
@@ -38,10 +42,10 @@ std::vector<std::string> common_valued() {
 }
 
 void parse_common(const cli::Args& a, EmuCommon& c, const std::function<bool(FaultKind)>& allowed) {
-  c.max_seconds = num(a, "max-seconds", 0, 0, 86400);
-  c.epoch_us = static_cast<std::uint64_t>(num(a, "epoch-us", 0, 0, 1.8e19));
+  c.max_seconds = number_option(a, "max-seconds", 0, 0, 86400);
+  c.epoch_us = static_cast<std::uint64_t>(number_option(a, "epoch-us", 0, 0, 1.8e19));
   if (c.epoch_us == 0) c.epoch_us = mono_us();
-  c.cell = static_cast<unsigned>(num(a, "cell", 1, 1, 255));
+  c.cell = static_cast<unsigned>(number_option(a, "cell", 1, 1, 255));
   c.bvh = a.get("bvh", std::string(DZ_MOCAP_DIR) + "/cmu_131_01_start_walk_stop.bvh");
   std::string err;
   if (!make_fault_plan(all(a, "fault"), all(a, "fault-at"), all(a, "fault-for"), allowed, c.faults, err))
@@ -59,16 +63,6 @@ std::uint64_t mono_us() {
   hal::MonotonicTime t;
   if (clock.now(t) != hal::Status::Ok) std::abort();  // host tool: a broken clock ends the run
   return t.us;
-}
-
-void log_fault_edges(const FaultPlan& plan, double t, const FaultWindow*& last) {
-  const FaultWindow* now = nullptr;
-  for (const auto& w : plan.windows)
-    if (w.active(t)) now = &w;
-  if (now == last) return;
-  if (last) std::printf("t=%.4f fault %s end\n", t, fault_name(last->kind));
-  if (now) std::printf("t=%.4f fault %s begin\n", t, fault_name(now->kind));
-  last = now;
 }
 
 void wait_next_period(std::uint64_t& deadline, std::uint64_t period_us) {

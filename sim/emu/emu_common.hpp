@@ -21,6 +21,8 @@ struct EmuCommon {
   std::string bvh;
 };
 
+// The number of option --k in [lo, hi] (fallback if absent); UsageError otherwise.
+double number_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi);
 // Valued options every emulator accepts.
 std::vector<std::string> common_valued();
 // Fills `c` from `a` (UsageError on a bad value); `allowed` filters the fault kinds.
@@ -29,8 +31,6 @@ void parse_common(const cli::Args& a, EmuCommon& c, const std::function<bool(Fau
 sim::DemoScenario load_scenario(const EmuCommon& c);
 
 std::uint64_t mono_us();
-// Logs "t=... fault KIND begin/end" when the active window changes (`last` keeps it).
-void log_fault_edges(const FaultPlan& plan, double t, const FaultWindow*& last);
 // Sleeps to the next period boundary (absolute deadlines; missed boundaries are skipped).
 void wait_next_period(std::uint64_t& deadline, std::uint64_t period_us);
 void sleep_until_us(std::uint64_t t);

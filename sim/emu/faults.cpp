@@ -71,6 +71,16 @@ bool make_fault_plan(const std::vector<std::string>& kinds, const std::vector<st
   return true;
 }
 
+void log_fault_edges(const FaultPlan& plan, double t, const FaultWindow*& last, std::FILE* f) {
+  const FaultWindow* now = nullptr;
+  for (const auto& w : plan.windows)
+    if (w.active(t)) now = &w;
+  if (now == last) return;
+  if (last) std::fprintf(f, "t=%.4f fault %s end\n", t, fault_name(last->kind));
+  if (now) std::fprintf(f, "t=%.4f fault %s begin\n", t, fault_name(now->kind));
+  last = now;
+}
+
 void FaultySender::out(const std::vector<std::uint8_t>& b) {
   if (!b.empty()) (void)link_.send(b.data(), b.size());
   ++sent_;

@@ -6,13 +6,14 @@
 // its watchdog stops the robot. Host only.
 #pragma once
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "firmware/protocol/pdu.hpp"
-#include "sim/emu/link_io.hpp"
+#include "sim/emu/pdu_port.hpp"
 
 namespace dz::emu {
 
@@ -48,11 +49,14 @@ bool make_fault_plan(const std::vector<std::string>& kinds, const std::vector<st
                      const std::vector<std::string>& len, const std::function<bool(FaultKind)>& allowed,
                      FaultPlan& plan, std::string& error);
 
+// Logs "t=... fault KIND begin/end" to f when the active window changes (`last` keeps it).
+void log_fault_edges(const FaultPlan& plan, double t, const FaultWindow*& last, std::FILE* f = stdout);
+
 // Sends one link's PDUs through the active communication fault.
 class FaultySender {
  public:
   using Encode = std::function<std::size_t(const proto::Header&, std::uint8_t*, std::size_t)>;
-  FaultySender(PduLink& link, const FaultPlan& plan, std::uint16_t other_cell_connection,
+  FaultySender(PduPort& link, const FaultPlan& plan, std::uint16_t other_cell_connection,
                std::uint16_t other_link_connection)
       : link_(link), plan_(plan), other_cell_(other_cell_connection), other_link_(other_link_connection) {}
   // Sends the PDU of header h (encoded by `enc`) at scenario time t; mono_us drives the delay queue.
@@ -64,7 +68,7 @@ class FaultySender {
 
  private:
   void out(const std::vector<std::uint8_t>& b);
-  PduLink& link_;
+  PduPort& link_;
   const FaultPlan& plan_;
   std::uint16_t other_cell_, other_link_;
   std::vector<std::uint8_t> last_;                 // repetition: the PDU before the window

@@ -8,10 +8,11 @@
 
 #include "firmware/protocol/can_fd.hpp"
 #include "hal/host/transport_spec.hpp"
+#include "sim/emu/pdu_port.hpp"
 
 namespace dz::emu {
 
-class PduLink {
+class PduLink final : public PduPort {
  public:
   // Opens `spec`; false with `error` set to one line.
   bool open(const std::string& spec, std::string& error) {
@@ -27,7 +28,7 @@ class PduLink {
     return st == hal::Status::Ok;
   }
   // Sends one sealed PDU: Ok or the transport's status.
-  hal::Status send(const std::uint8_t* pdu, std::size_t n) {
+  hal::Status send(const std::uint8_t* pdu, std::size_t n) override {
     if (!can_) return udp_.transport().send(pdu, n);
     proto::CanFdFrame fr[proto::kCanMaxFragments];
     const std::size_t k = proto::can_fragment(pdu, n, proto::kCanDefaultBaseId, fr, proto::kCanMaxFragments);
@@ -44,16 +45,9 @@ class PduLink {
     return canl_.transport().flush();
   }
   // Takes the next whole PDU received: true with buf[0, n), false if none now.
-  bool receive(std::uint8_t* buf, std::size_t cap, std::size_t& n, std::uint64_t now_us) {
+  bool receive(std::uint8_t* buf, std::size_t cap, std::size_t& n, std::uint64_t now_us) override {
     n = 0;
-    if (!can_) {
-      for (int i = 0; i < 64; ++i) {  // bound: 64 datagrams per call (the rest next cycle)
-        const hal::Status st = udp_.transport().receive(buf, cap, n);
-        if (st == hal::Status::Ok) return true;
-        if (st == hal::Status::Empty) return false;
-      }
-      return false;
-    }
+    if (!can_) return DatagramPduPort(udp_.transport()).receive(buf, cap, n, now_us);
     for (int i = 0; i < 256; ++i) {  // bound: 256 CAN frames per call
       hal::CanFrame c;
       if (canl_.transport().receive(c) != hal::Status::Ok) return false;
