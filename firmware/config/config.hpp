@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "firmware/channel2/channel2.hpp"
+#include "firmware/executive/output_filter.hpp"
 #include "firmware/monitors/obey.hpp"
 #include "firmware/monitors/vision_margin.hpp"
 #include "firmware/protocol/crc32c.hpp"
@@ -40,6 +41,7 @@ struct FwConfig {
   S standstill_tol{S(0.02)};             // rad/s: |qd_est| below this on every joint = at rest
   Micros stop_escalation_us{1500000};    // PROTECTIVE_STOP without standstill -> FAULT
   std::uint32_t diag_period_cycles{50};  // one Diagnostics every 100 ms
+  DeltaFilterConfig<S> delta_filter{};   // conservative output filter (output_filter.hpp)
   std::uint32_t cap_shapes{kFwMaxHumanShapes};
   std::uint32_t cap_vertices{kFwMaxPolytopeVertices};
   std::uint32_t crc{0};                  // config_crc() of every field above
@@ -104,6 +106,7 @@ inline std::uint32_t config_crc(const FwConfig<S>& c) {
   for (std::size_t i = 0; i < kMaxJoints; ++i) a.f(c.obey_tol[i]);        // bound: kMaxJoints
   a.u32(c.obey_trip_cycles); a.u32(c.actual_zone_trip_cycles); a.f(c.standstill_tol);
   a.u64(c.stop_escalation_us); a.u32(c.diag_period_cycles);
+  a.f(c.delta_filter.rise_rate); a.u64(c.delta_filter.hold_us);
   a.u32(c.cap_shapes); a.u32(c.cap_vertices);
   return proto::crc32c_final(a.reg);
 }
@@ -150,6 +153,9 @@ inline Status validate_config(const FwConfig<S>& c, SafetyParams<S>& params_out)
   if (!(c.standstill_tol > S(0))) return Status::OutOfRange;
   if (c.stop_escalation_us < c.period_us || c.stop_escalation_us > 10000000) return Status::OutOfRange;
   if (c.diag_period_cycles < 1 || c.diag_period_cycles > 10000) return Status::OutOfRange;
+  if (!(c.delta_filter.rise_rate > S(0) && c.delta_filter.rise_rate <= S(kMaxRiseRate)) ||
+      c.delta_filter.hold_us > kMaxFilterHoldUs)
+    return Status::OutOfRange;
   // The reaction-time hold of the obey monitor must fit its ring (kMaxHoldCycles).
   if (!(c.safety.braking.Tr <= S(kMaxHoldCycles - 1) * period)) return Status::OutOfRange;
   params_out = p;

@@ -334,6 +334,7 @@ inline FwOutputs<S> step(FwState<S>& fw, const FwConfig<S>& cfg, const CycleInpu
       fw.causes.clear();
       fw.have_robot = fw.have_vision = false;
       fw.actual_zone_consecutive = 0;
+      fw.out_filter.reset();
       fw.last_present = 0;
       fw.fault = FaultCause::None;
       fw.counters = keep;
@@ -345,8 +346,11 @@ inline FwOutputs<S> step(FwState<S>& fw, const FwConfig<S>& cfg, const CycleInpu
   SpeedCommandOut<S> cmd;
   cmd.echo_robot_seq = fw.robot_seq.have ? fw.robot_seq.last : 0u;
   cmd.safety_state = static_cast<std::uint8_t>(after);
+  // The output filter may only lower delta (output_filter.hpp); outside RUN its input is 0.
+  fw.delta_verified = after == SafetyState::Run ? delta : S(0);
+  const S filtered = fw.out_filter.apply(fw.delta_verified, now, cfg.delta_filter);
   if (after == SafetyState::Run) {
-    cmd.delta = delta;
+    cmd.delta = filtered;
     cmd.stop_request = false;
     cmd.category = StopCategory::None;
   } else {

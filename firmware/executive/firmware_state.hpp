@@ -6,6 +6,7 @@
 
 #include "firmware/channel2/channel2.hpp"
 #include "firmware/config/selftest.hpp"
+#include "firmware/executive/output_filter.hpp"
 #include "firmware/monitors/limits.hpp"
 #include "firmware/monitors/obey.hpp"
 #include "firmware/monitors/sequence.hpp"
@@ -71,6 +72,8 @@ struct FwState {
   S margin{0};
   S delta1{0};
   C2Outcome<S> c2{};
+  S delta_verified{0};  // this cycle's delta before the output filter (0 outside RUN)
+  DeltaFilter<S> out_filter{};
   S delta_sent{0};
   // Time and bookkeeping.
   bool started{false};

@@ -77,13 +77,14 @@ FwSimSummary run_fw_sim(const FwSimOptions& o, const FwSimOutputs& out) {
     if (t < 0) continue;
     const bool run = fo.state == fw::SafetyState::Run;
     const double delta = double(fo.cmd.delta);
-    const double verified = run ? double(g_fw.c2.delta_out) : 0.0;
+    const double verified = double(g_fw.delta_verified);
     ++sum.cycles;
     if (delta <= 0) ++sum.zero_cycles;
     if ((delta > 0) != (prev_delta > 0)) ++sum.transitions;
     sum.total_variation += std::fabs(delta - prev_delta);
     if (delta < verified) ++sum.filter_lowered;
-    if (run && (delta > verified || delta > double(g_fw.delta1))) ++sum.raw_exceeded;
+    if (run && (delta > verified || delta > double(g_fw.c2.delta_out) || delta > double(g_fw.delta1)))
+      ++sum.raw_exceeded;
     if (!run && delta != 0) ++sum.raw_exceeded;
     if (fo.cmd.stop_request && sum.first_stop < 0 && t > kFirstStopAfter) sum.first_stop = t;
     prev_delta = delta;

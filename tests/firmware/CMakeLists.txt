@@ -10,6 +10,9 @@ endforeach()
 dz_add_test(test_executive test_executive.cpp ${PROJECT_SOURCE_DIR}/tests/noheap/alloc_counter.cpp TIMEOUT 30)
 target_link_libraries(test_executive PRIVATE dz_firmware)
 target_include_directories(test_executive PRIVATE ${PROJECT_SOURCE_DIR})
+# The output filter on delta: its law, and sent <= channel 1/2 in the closed loop (~1 s Release).
+dz_add_test(test_output_filter test_output_filter.cpp TIMEOUT 30)
+target_link_libraries(test_output_filter PRIVATE dz_firmware)
 set_tests_properties(test_executive PROPERTIES ENVIRONMENT "GTEST_FILTER=-*Clean*")
 add_test(NAME test_executive_clean COMMAND bash ${PROJECT_SOURCE_DIR}/tests/core/ctest_gtest.sh
                                    $<TARGET_FILE:test_executive> --gtest_filter=*Clean*)
