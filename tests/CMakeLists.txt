@@ -73,7 +73,7 @@ if(NOT DZ_BUILD_SIM)
   message(FATAL_ERROR "DZ_BUILD_TESTS needs DZ_BUILD_SIM (tests/sim tests the dz CLI); "
                       "configure with -DDZ_BUILD_TESTS=OFF to build without tests")
 endif()
-set(DZ_TEST_AREA_DIRS core kinematics danger_zone gjk search noheap sim protocol hal firmware target simloop system)
+set(DZ_TEST_AREA_DIRS core kinematics danger_zone gjk search noheap sim protocol hal firmware target simloop system fwsim)
 foreach(area ${DZ_TEST_AREA_DIRS})
   add_subdirectory(${area})
 endforeach()

@@ -160,6 +160,18 @@ def run_clean():
               f"worst_cycle_us={summary_value(fw, 'worst_cycle_us')} first_stop={first[:1]} "
               f"resumed={[e[0] for e in ev if e[1] == 'run' and e[0] > 20.0][:1]} link_stop_lines={link_stops} "
               f"channel2(confirmed,limited,disagree)={c2.groups() if c2 else None}")
+    profile_against_reference(ts)
+
+def profile_against_reference(triples):
+    """Each clean run's applied-scaling profile against `dz fw-sim` (the same firmware and
+    emulator models in virtual time), sample by sample within the tolerance of
+    profile_compare.py (docs/firmware.md "System tests")."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import profile_compare
+    for t in triples:
+        r = profile_compare.check_run(DZ, CFG, CLEAN_S, t.trace, t.text["fw"], os.path.join(OUT, f"{t.name}.fw-sim"))
+        print(f"{t.name}: {profile_compare.text(r)}")
+        check(r["ok"], f"{t.name}: delta profile differs from dz fw-sim: {profile_compare.text(r)}")
 
 def run_faults(batch=3):
     results = []
