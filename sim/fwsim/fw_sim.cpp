@@ -10,6 +10,7 @@
 #include "sim/emu/pdu_port.hpp"
 #include "sim/emu/robot_model.hpp"
 #include "sim/emu/vision_model.hpp"
+#include "sim/referee/segment_distance.hpp"
 
 namespace dz::fwsim {
 namespace {
@@ -26,8 +27,45 @@ using VisionWire = hal::MemoryDatagramLink<8, proto::kMaxPduBytes>;
 fw::FwState<float> g_fw;
 fw::CycleInputs<float> g_in;
 
+// Exact distance (double) of the firmware's inputs this cycle: the robot's link segments at the
+// decoded q minus their clearance against the decoded capsules inflated by the cycle's margin
+// (m; < 0: an inflated shape touches a link even at delta = 0). A diagnostic of the two channels'
+// verdicts (docs/firmware.md "Channel 2 disagreement on the demo"), not part of the firmware.
+double inflated_gap(const sim::DemoScenario& d, const fw::FwState<float>& fw) {
+  if (!fw.have_vision || fw.vision.n_shapes == 0) return 1e9;
+  std::vector<sim::Capsule> caps;
+  for (std::size_t k = 0; k < fw.vision.n_shapes && k < fw::kFwMaxHumanShapes; ++k) {
+    const fw::HumanShape<float>& h = fw.vision.shapes[k];
+    if (h.kind != fw::HumanShapeKind::Capsule) continue;
+    caps.push_back(sim::Capsule{h.a.cast<double>(), h.b.cast<double>(), double(h.r) + double(fw.margin)});
+  }
+  sim::JointVec q = sim::JointVec::Zero();
+  for (std::size_t i = 0; i < d.chain.n_joints; ++i) q[Eigen::Index(i)] = double(fw.robot.q[i]);
+  return sim::robot_capsule_distance(d.chain, q, caps);
+}
+// The index of the link segment closest to the inflated capsules (see inflated_gap).
+int inflated_gap_link(const sim::DemoScenario& d, const fw::FwState<float>& fw) {
+  WireModel<double, kMaxJoints> w;
+  sim::JointVec q = sim::JointVec::Zero();
+  for (std::size_t i = 0; i < d.chain.n_joints; ++i) q[Eigen::Index(i)] = double(fw.robot.q[i]);
+  if (!fw.have_vision || wire_model(d.chain, q, sim::JointVec::Zero(), w) != Status::Ok) return -1;
+  double best = 1e9;
+  int link = -1;
+  for (std::size_t i = 0; i + 1 < w.n_frames; ++i)
+    for (std::size_t k = 0; k < fw.vision.n_shapes && k < fw::kFwMaxHumanShapes; ++k) {
+      const fw::HumanShape<float>& h = fw.vision.shapes[k];
+      const double g = sim::segment_distance(w.origin[i], w.origin[i + 1], h.a.cast<double>(), h.b.cast<double>()) -
+                       double(h.r) - double(fw.margin) - d.chain.clearance[i];
+      if (g < best) {
+        best = g;
+        link = int(i);
+      }
+    }
+  return link;
+}
+
 void write_cycles_header(std::FILE* f) {
-  std::fputs("t,delta,delta_verified,delta1,c2_verdict,state,causes,code,separation,delta_ref,violation,s,tau\n", f);
+  std::fputs("t,delta,delta_verified,delta1,delta2,c2_verdict,margin,inflated_gap,gap_link,state,causes,code,separation,delta_ref,violation,s,tau\n", f);
 }
 
 }  // namespace
@@ -89,8 +127,10 @@ FwSimSummary run_fw_sim(const FwSimOptions& o, const FwSimOutputs& out) {
     if (fo.cmd.stop_request && sum.first_stop < 0 && t > kFirstStopAfter) sum.first_stop = t;
     prev_delta = delta;
     if (out.cycles_csv)
-      std::fprintf(out.cycles_csv, "%.3f,%.5f,%.5f,%.5f,%u,%s,0x%03x,0x%04x,%.4f,%.5f,%d,%.5f,%.4f\n", t, delta,
-                   verified, double(g_fw.delta1), static_cast<unsigned>(g_fw.c2.verdict),
+      std::fprintf(out.cycles_csv, "%.3f,%.5f,%.5f,%.5f,%.5f,%u,%.4f,%.5f,%d,%s,0x%03x,0x%04x,%.4f,%.5f,%d,%.5f,%.4f\n", t,
+                   delta, verified, double(g_fw.delta1), double(g_fw.c2.delta2_lo),
+                   static_cast<unsigned>(g_fw.c2.verdict), double(g_fw.margin), inflated_gap(d, g_fw),
+                   inflated_gap_link(d, g_fw),
                    fwhost::state_name(fo.state), fo.causes, fo.cmd.diag_code, row.separation, row.delta_ref,
                    row.violation ? 1 : 0, row.s, row.tau);
   }
