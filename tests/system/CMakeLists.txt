@@ -6,7 +6,7 @@ if(NOT DZ_TEST_TIMEOUT_SCALE GREATER 1)  # host-asan scales timeouts by 5
   add_test(NAME system_closed_loop
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/system_test.py
                    $<TARGET_FILE:dzfw> $<TARGET_FILE:dz> ${CMAKE_CURRENT_SOURCE_DIR}/host.cfg --only clean)
-  dz_set_test(system_closed_loop TIMEOUT 90)
+  dz_set_test(system_closed_loop TIMEOUT 150)  # 50-65 s + the fw-sim references (7 s CPU per 28 s)
   add_test(NAME system_faults
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/system_test.py
                    $<TARGET_FILE:dzfw> $<TARGET_FILE:dz> ${CMAKE_CURRENT_SOURCE_DIR}/host.cfg --only faults)

@@ -88,13 +88,15 @@ def check_run(dz, cfg, seconds, sys_trace, fw_log, out_dir, tol=None):
     rows = load(sys_trace)
     t0 = first_motion(rows)
     delay = max(0.0, (t0 or NOMINAL_FIRST_MOTION) - NOMINAL_FIRST_MOTION - 0.002)
-    cmd = [dz, "fw-sim", "--config", cfg, "--seconds", str(seconds), "--out", out_dir]
+    stop = first_link_stop(fw_log)
+    if stop is not None:  # nothing after the link stop is compared: simulate up to it only
+        seconds = min(seconds, max(1.0, stop + 0.5))
+    cmd = [dz, "fw-sim", "--config", cfg, "--seconds", "%.3f" % seconds, "--out", out_dir]
     if delay > 0.002:
         cmd += ["--fault", "vision:loss", "--fault-at", "0", "--fault-for", "%.3f" % delay]
     rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, timeout=120).returncode
     if rc != 0:
         return dict(ok=False, error=f"dz fw-sim exit {rc} ({' '.join(cmd)})")
-    stop = first_link_stop(fw_log)
     if stop is not None:
         tol["t_to"] = min(tol["t_to"], stop)
     r = compare(rows, load(os.path.join(out_dir, "fw-sim.robot.csv")), **tol)
