@@ -37,7 +37,8 @@ add_executable(dzfw ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/main.cpp)
 target_link_libraries(dzfw PRIVATE dz_fwhost)
 target_compile_options(dzfw PRIVATE ${DZ_WARNINGS})
 # dz_fwsim: the emulators' models (sim/emu) and `dz fw-sim`'s closed loop (docs/firmware.md "fw-sim").
-add_library(dz_fwsim STATIC ${CMAKE_CURRENT_SOURCE_DIR}/emu/faults.cpp ${CMAKE_CURRENT_SOURCE_DIR}/emu/robot_model.cpp
+add_library(dz_fwsim STATIC ${CMAKE_CURRENT_SOURCE_DIR}/emu/faults.cpp ${CMAKE_CURRENT_SOURCE_DIR}/emu/diag_monitor.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/emu/robot_model.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/emu/vision_model.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fwsim/fw_sim.cpp)
 target_link_libraries(dz_fwsim PUBLIC dz_sim dz_fwhost)
 target_compile_options(dz_fwsim PRIVATE ${DZ_WARNINGS})

@@ -4,6 +4,7 @@
 // It keeps the ground truth (its own q, the scripted human at the same scenario time) and runs
 // the referee (sim/referee) inline; every change of the received command is logged with its time.
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 
@@ -17,14 +18,22 @@ namespace dz::cli {
 const char* robot_emu_usage() {
   return "usage: dz robot-emu --link SPEC [--max-seconds S] [--epoch-us T] [--cell N]\n"
          "                    [--trace FILE] [--bvh FILE] [--fault KIND --fault-at S --fault-for S]...\n"
+         "                    [--reset-at S --reset-crc HEX [--requester N]]\n"
          "  robot controller emulator on the robot link (udp:L>P or cannelloni:L>P); KIND: crc,\n"
-         "  repeat, reorder, loss, delay, foreign, masquerade, misaddress, ignore-delta, freeze\n";
+         "  repeat, reorder, loss, delay, foreign, masquerade, misaddress, ignore-delta, freeze.\n"
+         "  Decodes the Diagnostics it receives (a line per change of state/code/nonce). From\n"
+         "  --reset-at S on, while the Diagnostics report FAULT, sends a ResetRequest for the\n"
+         "  published nonce with the token of configuration CRC HEX (`dzfw --check-config`), at\n"
+         "  most 3 attempts (docs/protocol.md 6.2)\n";
 }
 
 int run_robot_emu(const std::vector<std::string>& argv) {
   std::vector<std::string> valued = emu::common_valued();
   valued.push_back("link");
   valued.push_back("trace");
+  valued.push_back("reset-at");
+  valued.push_back("reset-crc");
+  valued.push_back("requester");
   const Args a = parse_args(argv, valued, {"help"});
   if (a.has("help")) {
     std::fputs(robot_emu_usage(), stdout);
@@ -35,6 +44,18 @@ int run_robot_emu(const std::vector<std::string>& argv) {
     return emu::is_comm_fault(k) || k == emu::FaultKind::IgnoreDelta || k == emu::FaultKind::Freeze;
   });
   if (!a.has("link")) throw UsageError("--link SPEC is required");
+  emu::ResetPlan reset;
+  reset.wanted = a.has("reset-at");
+  reset.at = std::strtod(a.get("reset-at", "0").c_str(), nullptr);
+  char* crc_end = nullptr;
+  const std::string crc_text = a.get("reset-crc", "");
+  const unsigned long reset_crc = std::strtoul(crc_text.c_str(), &crc_end, 16);
+  const long requester = std::strtol(a.get("requester", "1").c_str(), nullptr, 10);
+  if (reset.wanted && (!(reset.at >= 0) || crc_text.empty() || *crc_end != '\0' || reset_crc > 0xFFFFFFFFul))
+    throw UsageError("--reset-at S needs --reset-crc HEX (the configuration CRC, dzfw --check-config)");
+  if (requester < 1 || requester > 0xFFFF) throw UsageError("--requester: 1..65535");
+  reset.crc = static_cast<std::uint32_t>(reset_crc);
+  reset.requester = static_cast<std::uint16_t>(requester);
   emu::PduLink link;
   std::string err;
   if (!link.open(a.get("link", ""), err)) throw UsageError(err);
@@ -47,7 +68,7 @@ int run_robot_emu(const std::vector<std::string>& argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const sim::DemoScenario d = emu::load_scenario(c);
   const std::uint64_t start = emu::mono_us();
-  emu::RobotEmu robot(d, c.faults, c.cell, start, link, stdout);
+  emu::RobotEmu robot(d, c.faults, c.cell, start, link, stdout, reset);
   emu::install_stop_handlers();
   std::printf("robot-emu: start link=%s epoch_us=%llu faults=%zu\n", a.get("link", "").c_str(),
               static_cast<unsigned long long>(c.epoch_us), c.faults.windows.size());
@@ -76,6 +97,7 @@ int run_robot_emu(const std::vector<std::string>& argv) {
               static_cast<unsigned long long>(robot.contacts()), robot.min_separation(),
               robot.plant_state().tau, static_cast<unsigned long long>(robot.sender().sent()),
               static_cast<unsigned long long>(robot.sender().altered()));
+  std::printf("robot-emu: summary %s reset_requests=%d\n", robot.diag().summary().c_str(), robot.reset_attempts());
   return kExitOk;
 }
 

@@ -1,6 +1,8 @@
 #include "sim/dzfw/fw_host.hpp"
 
+#include "firmware/black_channel/link_diag.hpp"
 #include "firmware/io/wire_adapter.hpp"
+#include "firmware/monitors/crc_rate.hpp"
 #include "firmware/protocol/diagnostics.hpp"
 
 namespace dz::fwhost {
@@ -8,7 +10,7 @@ namespace {
 const char* kCauseNames[fw::kStopCauseCount] = {
     "vision_stale", "sensor_blind", "robot_watchdog", "human_in_zone", "robot_disobeys",
     "channels_disagree", "core_error", "joint_limits", "sequence_gap", "actual_zone",
-    "controller_fault"};
+    "controller_fault", "robot_crc_rate", "vision_crc_rate"};
 const char* kFaultNames[fw::kFaultCauseCount] = {
     "none", "selftest_config_crc", "selftest_kat", "runtime_config_crc", "cycle_overrun",
     "stop_not_honoured", "time_went_backwards"};
@@ -54,6 +56,7 @@ std::string causes_text(std::uint32_t bits) {
 
 FwLinks::FwLinks(const fw::FwConfig<float>& cfg, const FwLinkOptions& o)
     : cfg_(cfg),
+      log_(o.log),
       cmd_tx_{static_cast<std::uint16_t>(0x0200 + o.cell), o.session, 1},
       diag_tx_{static_cast<std::uint16_t>(0x0400 + o.cell), o.session, 1},
       frame_(std::make_unique<proto::HumanFramePdu>()),
@@ -68,16 +71,33 @@ FwLinks::FwLinks(const fw::FwConfig<float>& cfg, const FwLinkOptions& o)
                                         cfg.vision_max_age_us + cfg.period_us, cfg.max_vision_gap, o.vision_delay_us);
   robot_rx_ = bc::LinkRx(rc);
   vision_rx_ = bc::LinkRx(vc);
+  // ResetRequest (docs/protocol.md 6.2): sporadic, on the robot link.
+  reset_rx_ = bc::LinkRx(link_config(static_cast<std::uint16_t>(0x0500 + c16), proto::PduType::ResetRequest,
+                                     1000000, 1000, 100000));
 }
 
-void FwLinks::poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now, fw::CycleInputs<float>& in) {
+void FwLinks::poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now, double t, bool in_fault,
+                   fw::CycleInputs<float>& in) {
   in.robot = fw::RobotStateIn<float>{};
   in.vision.rx = fw::RxVerdict::None;
   in.reset = fw::ResetRequestIn{};
   std::uint8_t* buf = rx_.get();
   std::size_t n = 0;
+  std::uint8_t crc_robot = 0, crc_vision = 0;  // CRC rejects this cycle (docs/protocol.md 8.5)
   for (int k = 0; k < 16 && robot.receive(buf, proto::kMaxPduBytes, n, now); ++k) {  // bound: 16 PDUs
     proto::Header h;
+    if (n > 0 && buf[0] == static_cast<std::uint8_t>(proto::PduType::ResetRequest)) {
+      proto::ResetRequestPdu q;
+      const proto::Reject r = bc::receive(reset_rx_, buf, n, now, h, q);
+      if (r == proto::Reject::None) in.reset = fw::reset_from_wire(q);
+      if (log_)
+        std::fprintf(log_, "t=%.3f reset request requester=%u nonce=0x%08x %s\n", t,
+                     r == proto::Reject::None ? q.requester_id : 0u, r == proto::Reject::None ? q.nonce : 0u,
+                     r != proto::Reject::None ? proto::to_string(r)
+                     : in_fault                ? "to the executive"
+                                               : "ignored (not in FAULT)");
+      continue;
+    }
     proto::RobotStatePdu p;
     robot_rx_.poll(now);
     const bool resync = robot_rx_.state != bc::LinkState::Alive;
@@ -93,7 +113,9 @@ void FwLinks::poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now,
       in.robot.rx = fw::RxVerdict::Rejected;
       in.robot.reject_reason = static_cast<std::uint8_t>(r);
     }
+    if (fw::is_crc_reject(static_cast<std::uint8_t>(r)) && crc_robot < 255) ++crc_robot;
   }
+  in.robot.crc_rejects = crc_robot;
   for (int k = 0; k < 4 && vision.receive(buf, proto::kMaxPduBytes, n, now); ++k) {  // bound: 4 frames
     proto::Header h;
     vision_rx_.poll(now);
@@ -105,7 +127,9 @@ void FwLinks::poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now,
       in.vision.rx = fw::RxVerdict::Rejected;
       in.vision.reject_reason = static_cast<std::uint8_t>(m);
     }
+    if (fw::is_crc_reject(static_cast<std::uint8_t>(r)) && crc_vision < 255) ++crc_vision;
   }
+  in.vision.crc_rejects = crc_vision;
 }
 
 void FwLinks::send(emu::PduPort& robot, const fw::FwState<float>& fw, const fw::FwOutputs<float>& out,
@@ -115,7 +139,11 @@ void FwLinks::send(emu::PduPort& robot, const fw::FwState<float>& fw, const fw::
   std::size_t len = proto::encode_pdu(cmd_tx_.next(static_cast<std::uint32_t>(now)), cmd, buf, sizeof buf);
   if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors_;
   if (out.diag_due) {
-    const proto::DiagnosticsPdu d = fw::diagnostics(fw, cfg_);
+    proto::DiagnosticsPdu d = fw::diagnostics(fw, cfg_);
+    // Per PDU, not per cycle: the receivers' own counters (the executive sees one verdict per
+    // cycle and none in FAULT), including their watchdog expiries.
+    bc::fill_link_diag(robot_rx_, d.links[0]);
+    bc::fill_link_diag(vision_rx_, d.links[1]);
     len = proto::encode_pdu(diag_tx_.next(static_cast<std::uint32_t>(now)), d, buf, sizeof buf);
     if (len == 0 || robot.send(buf, len) != hal::Status::Ok) ++send_errors_;
   }
@@ -143,6 +171,9 @@ void FwLinks::print_summary(std::FILE* f, const fw::FwCounters& c) const {
   std::fprintf(f, "dzfw: summary vision accepted=%u lost=%u watchdog_expiries=%u rejects:%s\n",
                vision_rx_.counters.n[0], vision_rx_.lost, vision_rx_.watchdog_expiries,
                rejects_text(vision_rx_.counters.n).c_str());
+  std::fprintf(f, "dzfw: summary reset accepted_pdus=%u rejects:%s resets accepted=%u refused=%u\n",
+               reset_rx_.counters.n[0], rejects_text(reset_rx_.counters.n).c_str(), c.resets_accepted,
+               c.resets_refused);
   std::fprintf(f, "dzfw: summary channel2 confirmed=%u limited=%u disagree=%u fault=%u\n", c.c2_verdicts[0],
                c.c2_verdicts[1], c.c2_verdicts[2], c.c2_verdicts[3]);
 }

@@ -23,13 +23,17 @@ struct FwLinkOptions {
   unsigned cell{1};
   std::uint32_t robot_delay_us{1000}, vision_delay_us{20000};  // docs/protocol.md 8.1
   std::uint16_t session{1};  // this firmware's session ID on its output connections
+  std::FILE* log{stdout};     // reset-request lines (nullptr: none)
 };
 
 class FwLinks {
  public:
   FwLinks(const fw::FwConfig<float>& cfg, const FwLinkOptions& o);
-  // Steps 1-2: every PDU waiting on both links through the black channel into `in`.
-  void poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now, fw::CycleInputs<float>& in);
+  // Steps 1-2: every PDU waiting on both links through the black channel into `in` (RobotState,
+  // ResetRequest on the robot link, HumanFrame; the CRC rejects of the cycle per link). `t`: the
+  // log time (s); `in_fault`: the executive is in FAULT (for the reset-request line).
+  void poll(emu::PduPort& robot, emu::PduPort& vision, std::uint64_t now, double t, bool in_fault,
+            fw::CycleInputs<float>& in);
   // Step 7: the SpeedCommand (and the Diagnostics when due) out on the robot link.
   void send(emu::PduPort& robot, const fw::FwState<float>& fw, const fw::FwOutputs<float>& out,
             std::uint64_t now);
@@ -43,7 +47,8 @@ class FwLinks {
 
  private:
   const fw::FwConfig<float>& cfg_;
-  bc::LinkRx robot_rx_, vision_rx_;
+  std::FILE* log_;
+  bc::LinkRx robot_rx_, vision_rx_, reset_rx_;
   bc::LinkTx cmd_tx_, diag_tx_;
   fw::Micros robot_time_{0};
   fw::SafetyState state_{fw::SafetyState::Boot};

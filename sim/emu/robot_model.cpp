@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "firmware/protocol/quantize.hpp"
+#include "firmware/protocol/reset_request.hpp"
+#include "firmware/state/reset_token.hpp"
 
 namespace dz::emu {
 namespace {
@@ -38,7 +40,7 @@ void write_trace_row(std::FILE* f, const RobotTraceRow& r) {
 }
 
 RobotEmu::RobotEmu(const sim::DemoScenario& d, const FaultPlan& faults, unsigned cell, std::uint64_t start_us,
-                   PduPort& link, std::FILE* log)
+                   PduPort& link, std::FILE* log, const ResetPlan& reset)
     : d_(d),
       faults_(faults),
       plant_(*d.cycle, 0.002),
@@ -49,7 +51,10 @@ RobotEmu::RobotEmu(const sim::DemoScenario& d, const FaultPlan& faults, unsigned
       sender_(link, faults, static_cast<std::uint16_t>(0x0100 + (cell % 255) + 1),
               static_cast<std::uint16_t>(0x0400 + cell)),
       log_(log),
-      start_us_(start_us) {}
+      start_us_(start_us),
+      reset_(reset),
+      reset_tx_{static_cast<std::uint16_t>(0x0500 + cell), static_cast<std::uint16_t>((start_us ^ (start_us >> 12)) % 0xFFFE + 1), 1},
+      diag_(cell) {}
 
 void RobotEmu::receive_commands(double t, std::uint64_t now) {
   std::size_t n = 0;
@@ -57,7 +62,10 @@ void RobotEmu::receive_commands(double t, std::uint64_t now) {
   for (int k = 0; k < 16 && link_.receive(rx, sizeof rx, n, now); ++k) {  // bound: 16 PDUs per period
     proto::Header h;
     proto::SpeedCommandPdu p;
-    if (n > 0 && rx[0] != static_cast<std::uint8_t>(proto::PduType::SpeedCommand)) continue;  // Diagnostics
+    if (n > 0 && rx[0] == static_cast<std::uint8_t>(proto::PduType::Diagnostics)) {
+      diag_.push(rx, n, now, t, log_);
+      continue;
+    }
     if (bc::receive(cmd_rx_, rx, n, now, h, p) != proto::Reject::None) continue;
     cmd_ = p;
     have_cmd_ = true;
@@ -73,8 +81,28 @@ void RobotEmu::receive_commands(double t, std::uint64_t now) {
   }
 }
 
+void RobotEmu::maybe_reset(double t, std::uint64_t now) {
+  if (!reset_.wanted || t < reset_.at || reset_attempts_ >= kMaxResetAttempts || !diag_.have() ||
+      diag_.last().safety_state != proto::SafetyState::Fault || diag_.last().reset_nonce == 0 ||
+      diag_.last().reset_nonce == reset_nonce_sent_)
+    return;
+  proto::ResetRequestPdu q;
+  q.nonce = diag_.last().reset_nonce;
+  q.token = fw::reset_token(reset_.crc, q.nonce);
+  q.requester_id = reset_.requester;
+  std::uint8_t rb[proto::kResetRequestPduBytes];
+  const std::size_t len = proto::encode_pdu(reset_tx_.next(static_cast<std::uint32_t>(now)), q, rb, sizeof rb);
+  const bool sent = len != 0 && link_.send(rb, len) == hal::Status::Ok;
+  reset_nonce_sent_ = q.nonce;
+  ++reset_attempts_;
+  if (log_)
+    std::fprintf(log_, "t=%.4f reset request %d nonce=0x%08x token=0x%08x %s\n", t, reset_attempts_, q.nonce,
+                 q.token, sent ? "sent" : "NOT sent");
+}
+
 bool RobotEmu::period(double t, std::uint64_t now, std::uint64_t due, RobotTraceRow& row) {
   receive_commands(t, now);
+  maybe_reset(t, now);  // authenticated reset (docs/protocol.md 6.2): once per FAULT nonce
   const bool cmd_fresh = have_cmd_ && now - cmd_rx_us_ <= kCommandTimeoutUs;
   double delta = cmd_fresh && cmd_.stop_request == 0 ? double(cmd_.delta) / proto::kDeltaOne : 0.0;
   if (faults_.active(FaultKind::IgnoreDelta, t)) delta = 1.0;

@@ -10,6 +10,7 @@
 
 #include "firmware/black_channel/receiver.hpp"
 #include "firmware/protocol/robot_link.hpp"
+#include "sim/emu/diag_monitor.hpp"
 #include "sim/emu/faults.hpp"
 #include "sim/loop/demo_scenario.hpp"
 #include "sim/plant/controller.hpp"
@@ -32,13 +33,24 @@ struct RobotTraceRow {
 void write_trace_header(std::FILE* f);
 void write_trace_row(std::FILE* f, const RobotTraceRow& r);
 
+// Authenticated reset by the controller (docs/protocol.md 6.2): from `at` on, while the
+// Diagnostics report FAULT, a ResetRequest for the published nonce with the token of
+// configuration CRC `crc`, once per nonce, at most kMaxResetAttempts.
+struct ResetPlan {
+  bool wanted{false};
+  double at{0};
+  std::uint32_t crc{0};
+  std::uint16_t requester{1};
+};
+inline constexpr int kMaxResetAttempts = 3;
+
 class RobotEmu {
  public:
   // `d`, `faults` and `link` must outlive the emulator; `start_us`: the emulator's clock at its
   // start (model time of plant step k = start_us + 2 ms k); `log`: "t=... rx stop|run" lines
   // (nullptr: none).
   RobotEmu(const sim::DemoScenario& d, const FaultPlan& faults, unsigned cell, std::uint64_t start_us,
-           PduPort& link, std::FILE* log);
+           PduPort& link, std::FILE* log, const ResetPlan& reset = ResetPlan{});
   // One period at scenario time t and emulator clock now_us: commands in, the plant advanced to
   // `due_steps` steps since the start (at most 50 per call: a late wake-up catches up), the
   // referee, the RobotState out. False if a joint is not representable on the wire.
@@ -50,9 +62,12 @@ class RobotEmu {
   std::uint64_t contacts() const { return contacts_; }
   double min_separation() const { return min_sep_; }
   const FaultySender& sender() const { return sender_; }
+  const DiagMonitor& diag() const { return diag_; }
+  int reset_attempts() const { return reset_attempts_; }
 
  private:
   void receive_commands(double t, std::uint64_t now_us);
+  void maybe_reset(double t, std::uint64_t now_us);
   const sim::DemoScenario& d_;
   const FaultPlan& faults_;
   sim::ScaledTimeController plant_;
@@ -63,6 +78,11 @@ class RobotEmu {
   FaultySender sender_;
   std::FILE* log_;
   std::uint64_t start_us_;
+  ResetPlan reset_;
+  bc::LinkTx reset_tx_;
+  DiagMonitor diag_;
+  int reset_attempts_{0};
+  std::uint32_t reset_nonce_sent_{0};
   proto::SpeedCommandPdu cmd_{};  // last accepted; none yet: stop
   std::uint64_t model_steps_{0}, cmd_rx_us_{0}, steps_{0}, violations_{0}, contacts_{0}, cmds_{0};
   bool have_cmd_{false}, last_stop_{true}, was_frozen_{false};

@@ -81,7 +81,7 @@ FwSimSummary run_fw_sim(const FwSimOptions& o, const FwSimOutputs& out) {
   emu::RobotEmu robot(d, o.robot_faults, o.cell, kStartUs, emu_robot, out.robot_log);
   emu::VisionEmu vision(d, o.vision_faults, o.cell, kStartUs, o.latency, emu_vision);
   const std::uint16_t session = static_cast<std::uint16_t>((kStartUs ^ (kStartUs >> 16)) % 0xFFFE + 1);
-  fwhost::FwLinks links(o.cfg, fwhost::FwLinkOptions{o.cell, 1000, 20000, session});
+  fwhost::FwLinks links(o.cfg, fwhost::FwLinkOptions{o.cell, 1000, 20000, session, out.fw_log});
   g_fw = fw::FwState<float>{};
   g_in = fw::CycleInputs<float>{};
   if (out.cycles_csv) write_cycles_header(out.cycles_csv);
@@ -107,7 +107,7 @@ FwSimSummary run_fw_sim(const FwSimOptions& o, const FwSimOutputs& out) {
     emu::RobotTraceRow row;
     if (!robot.period(t, now, k + 1, row)) throw std::runtime_error("fw-sim: a joint is not representable on the wire");
     if (out.robot_csv) emu::write_trace_row(out.robot_csv, row);
-    links.poll(fw_robot, fw_vision, now, g_in);
+    links.poll(fw_robot, fw_vision, now, t, g_fw.state == fw::SafetyState::Fault, g_in);
     // The cycle time is not modelled: the caller's measurement of step() is passed as 0.
     const fw::FwOutputs<float> fo = fw::step(g_fw, o.cfg, g_in, now, 0);
     links.send(fw_robot, g_fw, fo, now);

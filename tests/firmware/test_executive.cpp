@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "firmware/io/wire_adapter.hpp"
+#include "firmware/protocol/reset_request.hpp"
 #include "fw_harness.hpp"
 #include "tests/noheap/alloc_counter.hpp"
 
@@ -139,7 +141,9 @@ const FaultCase kFaults[] = {
      StopCause::SensorBlind, 34 / 2 + 2, (500 + 34) / 2 + 3},
     {"robot_silent", [](H& h) { h.robot_silent = true; }, [](H& h) { h.robot_silent = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
-    {"robot_rejected", [](H& h) { h.robot_rejected = true; }, [](H& h) { h.robot_rejected = false; },
+    // Rejected as repeated (a stuck transmitter); CRC rejects are the CRC-rate test's below.
+    {"robot_rejected", [](H& h) { h.robot_rejected = true; h.robot_reject_reason = 16; },
+     [](H& h) { h.robot_rejected = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
     {"robot_freezes", [](H& h) { h.freeze = true; }, [](H& h) { h.freeze = false; },
      StopCause::RobotWatchdog, 6 / 2 + 2, 1000 / 2 + 3},
@@ -310,6 +314,97 @@ TEST(FwExecutiveFault, RejectsAreCountedPerReasonAndDegradedVisionEnlargesTheMar
   EXPECT_EQ(d.safety_state, proto::SafetyState::Degraded);
   EXPECT_EQ(d.cycles, g.fw.counters.cycles);
   EXPECT_GT(d.cycle_time_typical_ns, 0u);
+}
+
+// docs/protocol.md 8.5 in the cycle: the second CRC reject on the robot link within the window
+// stops (0x0103, category 1) even though the link stays alive; the cause stays while both rejects
+// are in the window, then clears after its hold time. One reject per window does not stop.
+TEST(FwExecutiveFault, CrcRejectRateStopsAtTheSecondRejectWithinTheWindow) {
+  H h;
+  h.cfg.crc_window_us = 2000000;  // 2 s, so that the test sees the cause leave the window
+  seal_config(h.cfg);
+  ASSERT_GT(h.start(), 0);
+  auto one_crc_reject = [&h] {  // one corrupted RobotState among the accepted ones
+    h.in.robot.crc_rejects = 0;
+    h.robot_rejected = true;
+    h.cycle();
+    h.robot_rejected = false;
+  };
+  one_crc_reject();
+  for (int k = 0; k < 20; ++k) h.cycle();
+  EXPECT_EQ(h.out.state, SafetyState::Run);  // one reject: within the limit
+  one_crc_reject();                           // the second, 42 ms later
+  h.cycle();
+  EXPECT_EQ(h.out.state, SafetyState::ProtectiveStop);
+  EXPECT_NE(h.out.causes & bit(StopCause::RobotCrcRate), 0u);
+  EXPECT_EQ(h.out.cmd.category, StopCategory::Cat1);
+  EXPECT_EQ(h.out.cmd.diag_code, 0x0103);
+  EXPECT_EQ(h.fw.counters.cause_episodes[static_cast<int>(StopCause::RobotCrcRate)], 1u);
+  // Present until the first reject is 2 s old, then the 1 s hold: RUN again after ~3 s.
+  const int rec = h.until([&] { return h.out.state == SafetyState::Run; }, 2000);
+  EXPECT_GT(rec, (2000000 - 44000 + 1000000) / 2000 - 2);
+  EXPECT_LE(rec, (2000000 + 1000000) / 2000 + 2);
+  // Just below the rate: one reject every window for 5 windows never stops.
+  for (int w = 0; w < 5; ++w) {
+    one_crc_reject();
+    for (int k = 0; k < 1000; ++k) {
+      h.cycle();
+      ASSERT_EQ(h.out.state, SafetyState::Run) << "window " << w << " cycle " << k;
+    }
+  }
+}
+
+// docs/protocol.md 6.2 end to end through the codecs: the Diagnostics publish the nonce only in
+// FAULT; a ResetRequest built from it (token over the configuration CRC) is encoded, decoded,
+// mapped into the cycle and accepted; the same bytes again (a replay) are refused afterwards.
+TEST(FwExecutiveFault, ResetRequestPduFromTheDiagnosticsNonceLeavesFault) {
+  H h;
+  ASSERT_GT(h.start(), 0);
+  EXPECT_EQ(diagnostics(h.fw, h.cfg).reset_nonce, 0u);  // not in FAULT: no nonce
+  h.last_cycle_us = h.cfg.cycle_budget_us + 1;  // an overrun: latched FAULT
+  h.cycle();
+  h.last_cycle_us = 200;
+  ASSERT_EQ(h.out.state, SafetyState::Fault);
+  std::uint8_t diag[proto::kDiagnosticsPduBytes];
+  proto::Header dh;
+  dh.connection_id = 0x0401;
+  dh.session_id = 7;
+  dh.sequence = 1;
+  ASSERT_EQ(proto::encode_pdu(dh, diagnostics(h.fw, h.cfg), diag, sizeof diag), sizeof diag);
+  proto::DiagnosticsPdu d;
+  ASSERT_EQ(proto::decode_pdu(diag, sizeof diag, dh, d), proto::Reject::None);
+  ASSERT_NE(d.reset_nonce, 0u);
+  EXPECT_EQ(d.reset_nonce, h.out.nonce);
+  // The requester: nonce from the Diagnostics, token over the configuration CRC it knows.
+  proto::ResetRequestPdu rq;
+  rq.nonce = d.reset_nonce;
+  rq.token = reset_token(h.cfg.crc, d.reset_nonce);
+  rq.requester_id = 1;
+  proto::Header rh;
+  rh.connection_id = 0x0501;
+  rh.session_id = 9;
+  rh.sequence = 1;
+  std::uint8_t wire[proto::kResetRequestPduBytes];
+  ASSERT_EQ(proto::encode_pdu(rh, rq, wire, sizeof wire), sizeof wire);
+  proto::ResetRequestPdu got;
+  ASSERT_EQ(proto::decode_pdu(wire, sizeof wire, rh, got), proto::Reject::None);
+  h.in.reset = reset_from_wire(got);
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Selftest);
+  EXPECT_EQ(h.fw.counters.resets_accepted, 1u);
+  h.in.reset = ResetRequestIn{};
+  ASSERT_GT(h.start(), 0);  // SELFTEST -> WAIT_INPUTS -> RUN
+  // A second FAULT: the old request replayed is refused (the nonce changed).
+  h.last_cycle_us = h.cfg.cycle_budget_us + 1;
+  h.cycle();
+  h.last_cycle_us = 200;
+  ASSERT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_NE(h.out.nonce, got.nonce);
+  h.in.reset = reset_from_wire(got);
+  h.out = step(h.fw, h.cfg, h.in, h.now += 2000, 200);
+  EXPECT_EQ(h.out.state, SafetyState::Fault);
+  EXPECT_EQ(h.fw.counters.resets_refused, 1u);
+  h.in.reset = ResetRequestIn{};
 }
 
 }  // namespace
