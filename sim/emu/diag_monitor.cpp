@@ -41,7 +41,7 @@ std::string link_fields(const proto::LinkDiag& l) {
   return s;
 }
 
-void DiagMonitor::push(const std::uint8_t* p, std::size_t n, std::uint64_t now_us, double t) {
+void DiagMonitor::push(const std::uint8_t* p, std::size_t n, std::uint64_t now_us, double t, std::FILE* log) {
   proto::Header h;
   proto::DiagnosticsPdu d;
   if (bc::receive(rx_, p, n, now_us, h, d) != proto::Reject::None) {
@@ -53,8 +53,8 @@ void DiagMonitor::push(const std::uint8_t* p, std::size_t n, std::uint64_t now_u
                        d.reset_nonce != last_.reset_nonce;
   last_ = d;
   ++accepted_;
-  if (changed)
-    std::printf("t=%.4f diag %s robot_link[%s] vision_link[%s]\n", t, diag_fields(d).c_str(),
+  if (changed && log)
+    std::fprintf(log, "t=%.4f diag %s robot_link[%s] vision_link[%s]\n", t, diag_fields(d).c_str(),
                 link_fields(d.links[0]).c_str(), link_fields(d.links[1]).c_str());
 }
 

@@ -4,6 +4,7 @@
 // of the newest one (state, code, counters, every non-zero reject counter per link). Host only.
 #pragma once
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "firmware/black_channel/receiver.hpp"
@@ -14,8 +15,9 @@ namespace dz::emu {
 class DiagMonitor {
  public:
   explicit DiagMonitor(unsigned cell);
-  // One received PDU of type Diagnostics at receiver time now_us, scenario time t (s).
-  void push(const std::uint8_t* p, std::size_t n, std::uint64_t now_us, double t);
+  // One received PDU of type Diagnostics at receiver time now_us, scenario time t (s); the
+  // change line goes to `log` (nullptr: none).
+  void push(const std::uint8_t* p, std::size_t n, std::uint64_t now_us, double t, std::FILE* log = stdout);
   bool have() const { return accepted_ > 0; }
   const proto::DiagnosticsPdu& last() const { return last_; }
   // "diagnostics=N rejected=M state=S code=0x.... cycles=... robot_link[...] vision_link[...]".
