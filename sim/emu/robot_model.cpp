@@ -115,15 +115,6 @@ bool RobotEmu::period(double t, std::uint64_t now, std::uint64_t due, RobotTrace
     ++model_steps_;
   }
   const sim::PlantState& st = plant_.state();
-  // Referee on the ground truth (scenario time t, the human's true position then).
-  const sim::RefereeVerdict v = referee_.check(t < 0 ? 0 : t, st.q, st.qd_n, freeze ? 0.0 : st.s);
-  ++steps_;
-  if (v.violation) ++violations_;
-  if (v.contact) ++contacts_;
-  min_sep_ = std::fmin(min_sep_, v.separation);
-  row = RobotTraceRow{t, cmd_fresh, double(cmd_.delta) / proto::kDeltaOne, cmd_.stop_request, cmd_.stop_category,
-                      static_cast<unsigned>(cmd_.safety_state), cmd_.diagnostic_code, st.s, v.separation,
-                      v.delta_ref, v.violation, st.tau};
   // RobotState out (a frozen controller repeats q and its timestamp; the sequence counts).
   proto::RobotStatePdu p;
   p.joint_count = static_cast<std::uint8_t>(d_.chain.n_joints);
@@ -149,6 +140,18 @@ bool RobotEmu::period(double t, std::uint64_t now, std::uint64_t due, RobotTrace
     return proto::encode_pdu(h, p, b, cap);
   });
   sender_.pump(now);
+  // Referee on the ground truth (scenario time t, the human's true position then), after the
+  // RobotState has left: with the human near, the exact check takes longer than a period on a
+  // loaded host, and before the send it made the PDU late enough to trip dzfw's robot watchdog
+  // (the link stops at ~5.85 s of the system tests).
+  const sim::RefereeVerdict v = referee_.check(t < 0 ? 0 : t, st.q, st.qd_n, freeze ? 0.0 : st.s);
+  ++steps_;
+  if (v.violation) ++violations_;
+  if (v.contact) ++contacts_;
+  min_sep_ = std::fmin(min_sep_, v.separation);
+  row = RobotTraceRow{t, cmd_fresh, double(cmd_.delta) / proto::kDeltaOne, cmd_.stop_request, cmd_.stop_category,
+                      static_cast<unsigned>(cmd_.safety_state), cmd_.diagnostic_code, st.s, v.separation,
+                      v.delta_ref, v.violation, st.tau};
   return true;
 }
 

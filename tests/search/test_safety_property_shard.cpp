@@ -6,9 +6,12 @@
 #error "DZ_SHARD must be defined (0..3)"
 #endif
 
-// 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard);
-// a fortieth in Debug builds (unoptimised Eigen is ~50x slower).
-#ifdef NDEBUG
+// 4 shards x 26000 = 104000 scenarios in Release (~10 s per shard); a quarter under the
+// sanitizers (host-asan, toolchain/asan.cmake: ~37 s per shard at the full count), a fortieth in
+// Debug builds (unoptimised Eigen is ~50x slower).
+#if defined(DZ_SANITIZED_BUILD)
+#define DZ_SAFETY_PROP_SCALE 4
+#elif defined(NDEBUG)
 #define DZ_SAFETY_PROP_SCALE 1
 #else
 #define DZ_SAFETY_PROP_SCALE 40
