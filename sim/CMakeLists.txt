@@ -37,3 +37,9 @@ target_sources(dz PRIVATE ${DZ_EMU_SOURCES})
 target_link_libraries(dz PRIVATE dz_firmware dz_hal_host)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")
+# dzfw-replay: firmware replays on the host (docs/firmware-replay.md): generate from the
+# firmware tests' closed loop, replay through the host float build, compare the target's outputs.
+add_executable(dzfw-replay ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/replay_main.cpp)
+target_link_libraries(dzfw-replay PRIVATE dz_firmware)
+target_include_directories(dzfw-replay PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(dzfw-replay PRIVATE ${DZ_WARNINGS})

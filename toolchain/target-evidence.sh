@@ -11,7 +11,8 @@
 #          the 15 largest symbols
 #   stack  toolchain/stack-bound.py from -fstack-usage/-fcallgraph-info=su: fails on recursion,
 #          dynamic frames, unresolved indirect calls, a bound above the painted stack, or a float
-#          delta-search bound above its 16 KiB budget (DZ_STACK_BUDGET_ENFORCE=0 only reports it)
+#          delta-search bound above its 16 KiB budget (DZ_STACK_BUDGET_ENFORCE=0 only reports it);
+#          for the firmware image dz_fw_replay also the bound of one cycle, step<float>()
 # Usage: toolchain/target-evidence.sh image IMAGE.elf CPU REPORT_DIR
 set -euo pipefail
 [ "${1:-}" = image ] && [ $# -eq 4 ] || { echo "usage: $0 image IMAGE.elf CPU REPORT_DIR" >&2; exit 2; }
@@ -57,20 +58,26 @@ flash=$((text + data)) ram=$((data + bss))
 if [ -d "$bdir/hal/target/CMakeFiles/$name.dir" ]; then
   budget_args=()
   [ "${DZ_STACK_BUDGET_ENFORCE:-1}" = 1 ] && budget_args=(--budget 16384)
+  # The firmware image: also the bound of one executive cycle, step<float>() (firmware objects).
+  fw_args=()
+  [ -d "$bdir/firmware/CMakeFiles/dz_firmware.dir" ] && [ "$name" = dz_fw_replay ] &&
+    fw_args=(--ci-root "$bdir/firmware/CMakeFiles/dz_firmware.dir" --root '^_ZN2dz2fw4stepIfEE')
   if ! python3 "$here/stack-bound.py" --elf "$elf" --ci-root "$bdir/safety" \
       --ci-root "$bdir/hal/target/CMakeFiles/dz_bsp.dir" --ci-root "$bdir/hal/target/CMakeFiles/dz_heap_trap.dir" \
       --ci-root "$bdir/hal/target/CMakeFiles/$name.dir" \
       --root '^_ZN2dz12delta_searchIfLj7EE' --root '^dz_reset_continue$' --irq dz_systick_handler \
-      --init-array-caller dz_reset_continue "${budget_args[@]}" --report "$rep-stack.txt" >/dev/null; then
+      --init-array-caller dz_reset_continue "${budget_args[@]}" "${fw_args[@]}" --report "$rep-stack.txt" >/dev/null; then
     echo "target-evidence: $name: stack analysis failed (see $rep-stack.txt)" >&2; status=1
   fi
   whole=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$rep-stack.txt")
   delta=$(awk '/^stack bound .* from .*delta_search/ {print $3; exit}' "$rep-stack.txt")
+  step=$(awk '/^stack bound .* from .*dz::fw::step\(.*S = float/ {print $3; exit}' "$rep-stack.txt")
   sb=$(arm-none-eabi-nm "$elf" | awk '$3 == "__stack_bottom" {print $1}')
   st=$(arm-none-eabi-nm "$elf" | awk '$3 == "__stack_top" {print $1}')
   stack=$((16#$st - 16#$sb))
   {
     echo "float delta-search bound ${delta:-?} B vs budget 16384 B: $([ "${delta:-99999}" -le 16384 ] && echo within || echo EXCEEDED)"
+    [ ${#fw_args[@]} -gt 0 ] && echo "firmware cycle step<float>() bound ${step:-?} B vs budget 16384 B: $([ "${step:-99999}" -le 16384 ] && echo within || echo EXCEEDED)"
     echo "whole image (reset -> main -> delta search, + one interrupt) ${whole:-?} B vs painted stack $stack B"
   } >>"$rep-stack.txt"
   [ -n "$whole" ] && [ "$whole" -le "$stack" ] || { echo "target-evidence: $name: stack bound above the stack" >&2; status=1; }

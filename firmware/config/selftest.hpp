@@ -44,8 +44,10 @@ inline SafetyParamsSpec<S> spec() {
 }
 }  // namespace kat
 
+// set, ws and cover are scratch (overwritten, nothing carried in or out): the executive passes
+// FwState's own (unused while in SELFTEST), so the image holds one obstacle set, not two.
 template <class S>
-inline SelftestResult run_known_answer_tests() {
+inline SelftestResult run_known_answer_tests(ObstacleSet<S>& set, SearchWorkspace& ws, SphereCover<S>& cover) {
   DhChain<S, kMaxJoints> chain;
   if (make_preset(Preset::Ur5e, chain) != Status::Ok) return SelftestResult::KatFk;
   JointVector<S, kMaxJoints> q = JointVector<S, kMaxJoints>::Zero(), qd = q;
@@ -78,18 +80,15 @@ inline SelftestResult run_known_answer_tests() {
   // delta-search (product entry) and channel 2 on a fixed scene.
   SafetyParams<S> params;
   if (make_safety_params(kat::spec<S>(), params) != Status::Ok) return SelftestResult::KatDelta;
-  static ObstacleSet<S> set;  // static storage (60 kB in float), SELFTEST only
   set.clear();
   const Vec3<S> c = Vec3<S>(S(kat::kSphere[0]), S(kat::kSphere[1]), S(kat::kSphere[2]));
   if (set.add_sphere(c, S(kat::kSphere[3])) != Status::Ok) return SelftestResult::KatDelta;
   SearchConfig<S> sc;
   sc.tolerance = S(kat::kSearchTol);
   sc.compute_separation = false;
-  static SearchWorkspace ws;  // static storage, SELFTEST only
   const DeltaResult<S> d = delta_search(chain, q, qd, set, params, sc, ws);
   if (d.status != Status::Ok || !(std::fabs(d.delta - S(kat::kDelta)) <= S(kat::kDeltaTol)))
     return SelftestResult::KatDelta;
-  static SphereCover<S> cover;
   HumanShape<S> h;
   h.a = c;
   h.b = c;
@@ -102,12 +101,35 @@ inline SelftestResult run_known_answer_tests() {
   return SelftestResult::Pass;
 }
 
-// CRC, then consistency, then the KATs.
+// CRC, then consistency, then the KATs (on the caller's scratch).
 template <class S>
-inline SelftestResult run_selftest(const FwConfig<S>& cfg, SafetyParams<S>& params_out) {
+inline SelftestResult run_selftest(const FwConfig<S>& cfg, SafetyParams<S>& params_out, ObstacleSet<S>& set,
+                                   SearchWorkspace& ws, SphereCover<S>& cover) {
   if (config_crc(cfg) != cfg.crc) return SelftestResult::ConfigCrc;
   if (validate_config(cfg, params_out) != Status::Ok) return SelftestResult::ConfigInvalid;
-  return run_known_answer_tests<S>();
+  return run_known_answer_tests<S>(set, ws, cover);
+}
+
+// The same with scratch of their own in static storage (~100 kB in float; tests and tools).
+template <class S>
+struct SelftestScratch {
+  ObstacleSet<S> set;
+  SearchWorkspace ws;
+  SphereCover<S> cover;
+  static SelftestScratch& instance() {
+    static SelftestScratch s;
+    return s;
+  }
+};
+template <class S>
+inline SelftestResult run_known_answer_tests() {
+  SelftestScratch<S>& s = SelftestScratch<S>::instance();
+  return run_known_answer_tests<S>(s.set, s.ws, s.cover);
+}
+template <class S>
+inline SelftestResult run_selftest(const FwConfig<S>& cfg, SafetyParams<S>& params_out) {
+  SelftestScratch<S>& s = SelftestScratch<S>::instance();
+  return run_selftest(cfg, params_out, s.set, s.ws, s.cover);
 }
 
 }  // namespace dz::fw

@@ -265,7 +265,7 @@ inline FwOutputs<S> step(FwState<S>& fw, const FwConfig<S>& cfg, const CycleInpu
       ev = Event::Start;
       break;
     case SafetyState::Selftest: {
-      fw.selftest = run_selftest(cfg, fw.params);
+      fw.selftest = run_selftest(cfg, fw.params, fw.set, fw.search_ws, fw.cover);  // FwState's scratch
       ev = fw.selftest == SelftestResult::Pass ? Event::SelftestPass : Event::SelftestFail;
       if (ev == Event::SelftestFail)
         fault = fw.selftest == SelftestResult::ConfigCrc || fw.selftest == SelftestResult::ConfigInvalid

@@ -14,12 +14,13 @@ add_library(dz_heap_trap OBJECT heap_trap.cpp)
 target_include_directories(dz_heap_trap PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(dz_heap_trap PRIVATE ${DZ_WARNINGS} -fno-exceptions -fno-rtti)
 
-# dz_target_image(<name> [EVIDENCE] SOURCES <src>...): <name>.elf linked with the board support.
+# dz_target_image(<name> [EVIDENCE] SOURCES <src>... [LIBS <lib>...]): <name>.elf linked with the
+# board support (and the libraries LIBS, e.g. dz_firmware).
 function(dz_target_image name)
-  cmake_parse_arguments(IMG "EVIDENCE" "" "SOURCES" ${ARGN})
+  cmake_parse_arguments(IMG "EVIDENCE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${IMG_SOURCES} $<TARGET_OBJECTS:dz_bsp> $<TARGET_OBJECTS:dz_heap_trap>)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
-  target_link_libraries(${name} PRIVATE dz_safety dz_safety_headers)
+  target_link_libraries(${name} PRIVATE ${IMG_LIBS} dz_safety dz_safety_headers)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${DZ_SAFETY_FLAGS} -fno-threadsafe-statics)
   target_link_options(${name} PRIVATE -T${DZ_TARGET_LD} -Wl,-Map,${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
@@ -38,3 +39,6 @@ dz_target_image(dz_bsp_probe SOURCES bsp_probe.cpp)
 dz_target_image(dz_vector_runner EVIDENCE SOURCES vector_runner.cpp)
 # newlib sinf/cosf/asinf sample dump for the libm comparison (toolchain/vectors/libm_diff.py).
 dz_target_image(dz_trig_probe SOURCES trig_probe.cpp)
+# The firmware replay image (docs/firmware-replay.md): the executive step() of firmware/ in float,
+# fed by a replay file through semihosting.
+dz_target_image(dz_fw_replay EVIDENCE SOURCES fw_replay.cpp LIBS dz_firmware)

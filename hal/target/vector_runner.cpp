@@ -14,6 +14,7 @@
 #include "hal/target/board.hpp"
 #include "hal/target/console.hpp"
 #include "hal/target/faults.hpp"
+#include "hal/target/runner_io.hpp"
 #include "hal/target/semihosting.hpp"
 #include "hal/target/systick.hpp"
 #include "tests/vectors/vector_format.hpp"
@@ -52,34 +53,6 @@ int fail(const char* what) {
   return 2;
 }
 
-bool read_exact(std::int32_t fh, void* buf, std::size_t n) { return dz::target::sh_read(fh, buf, n) == 0; }
-bool write_exact(std::int32_t fh, const void* buf, std::size_t n) { return dz::target::sh_write(fh, buf, n) == 0; }
-
-std::uint32_t le32(const std::uint8_t* b) {
-  return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
-}
-
-// Splits "A B" into two NUL-terminated words in place.
-bool split_args(char* cmd, std::size_t cap, const char*& a, const char*& b) {
-  a = nullptr;
-  b = nullptr;
-  const char* words[3] = {nullptr, nullptr, nullptr};
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < cap && cmd[i] != '\0'; ++i) {  // bound: cap
-    if (cmd[i] == ' ') {
-      cmd[i] = '\0';
-    } else if (i == 0 || cmd[i - 1] == '\0') {
-      if (n < 3) words[n] = &cmd[i];
-      ++n;
-    }
-  }
-  // QEMU's command line starts with the kernel name: the last two words are the files.
-  if (n < 2) return false;
-  a = n >= 3 ? words[1] : words[0];
-  b = n >= 3 ? words[2] : words[1];
-  return n <= 3;
-}
-
 }  // namespace
 
 int dz_main() {
@@ -88,30 +61,28 @@ int dz_main() {
   static char cmd[1024];  // QEMU passes "KERNEL_PATH ARGS"
   const char* in_path = nullptr;
   const char* out_path = nullptr;
-  if (!dz::target::sh_get_cmdline(cmd, sizeof cmd) || !split_args(cmd, sizeof cmd, in_path, out_path))
+  if (!dz::target::sh_get_cmdline(cmd, sizeof cmd) || !dz::target::split_args(cmd, sizeof cmd, in_path, out_path))
     return fail("usage: -append \"VECTORS.dzv RESULTS.dzr\"");
   const std::int32_t in = dz::target::sh_open(in_path, dz::target::kShModeReadBinary);
   if (in < 0) return fail("cannot open the vector file");
   std::uint8_t header[vec::kHeaderBytes];
   std::uint32_t count = 0;
-  if (!read_exact(in, header, sizeof header) || !vec::read_header(header, vec::kMagicVectors, count))
+  if (!dz::target::read_exact(in, header, sizeof header) || !vec::read_header(header, vec::kMagicVectors, count))
     return fail("bad vector file header (magic, version or CRC)");
   const std::int32_t out = dz::target::sh_open(out_path, dz::target::kShModeWriteBinary);
   if (out < 0) return fail("cannot open the result file");
   vec::write_header(header, vec::kMagicResults, count);
-  if (!write_exact(out, header, sizeof header)) return fail("cannot write the result file");
+  if (!dz::target::write_exact(out, header, sizeof header)) return fail("cannot write the result file");
 
   std::uint32_t mismatches = 0;
   std::uint64_t max_instr = 0, sum_instr = 0;
   std::size_t max_stack = 0;
   for (std::uint32_t k = 0; k < count; ++k) {  // bound: kMaxVectorsPerFile (read_header)
-    std::uint8_t len_bytes[4];
-    if (!read_exact(in, len_bytes, 4)) return fail("truncated vector file");
-    const std::uint32_t len = le32(len_bytes);
-    if (len > vec::kMaxRecordBytes) return fail("record longer than kMaxRecordBytes");
-    std::uint8_t crc_bytes[4];
-    if (!read_exact(in, g_record, len) || !read_exact(in, crc_bytes, 4)) return fail("truncated record");
-    if (dz::proto::crc32c(g_record, len) != le32(crc_bytes)) return fail("record CRC mismatch");
+    std::uint32_t len = 0;
+    const dz::target::RecordRead rr = dz::target::read_record(in, g_record, sizeof g_record, len);
+    if (rr == dz::target::RecordRead::Truncated) return fail("truncated vector file");
+    if (rr == dz::target::RecordRead::TooLong) return fail("record longer than kMaxRecordBytes");
+    if (rr == dz::target::RecordRead::BadCrc) return fail("record CRC mismatch");
     vec::Reader rd(g_record, len);
     vec::VectorResult expected;
     if (!vec::decode_vector(rd, g_input, expected)) return fail("malformed vector record");
@@ -139,7 +110,7 @@ int dz_main() {
       g_out[b] = static_cast<std::uint8_t>(n >> (8 * b));
       g_out[4 + n + static_cast<std::uint32_t>(b)] = static_cast<std::uint8_t>(crc >> (8 * b));
     }
-    if (!write_exact(out, g_out, n + 8)) return fail("cannot write a result record");
+    if (!dz::target::write_exact(out, g_out, n + 8)) return fail("cannot write a result record");
   }
   dz::target::sh_close(in);
   dz::target::sh_close(out);

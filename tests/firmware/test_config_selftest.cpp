@@ -3,6 +3,8 @@
 // tests pass in float and double and their expected values are the double reference.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "firmware/config/selftest.hpp"
 #include "safety/search/validated_search.hpp"
 
@@ -112,6 +114,30 @@ TEST(FwSelftest, KnownAnswersMatchDoubleReference) {
   EXPECT_LT(d.delta, 0.9);
   EXPECT_EQ(run_known_answer_tests<float>(), SelftestResult::Pass);
   EXPECT_EQ(run_known_answer_tests<double>(), SelftestResult::Pass);
+}
+
+// The executive runs SELFTEST on FwState's own obstacle set, workspace and cover (no second
+// copy in the image): whatever they held before (a full set of other obstacles, a cover of
+// another human), the KATs give the same verdict, and a bad table is still refused.
+TEST(FwSelftest, KnownAnswerTestsDoNotDependOnTheScratchContents) {
+  static ObstacleSet<float> set;
+  static SearchWorkspace ws;
+  static SphereCover<float> cover;
+  set.clear();
+  for (std::size_t k = 0; k < 20; ++k)
+    ASSERT_EQ(set.add_sphere(Vec3<float>(-0.66f, -0.4f + 0.01f * float(k), 0.36f), 0.3f), Status::Ok);
+  HumanShape<float> h;
+  h.a = h.b = Vec3<float>(-0.66f, -0.40f, 0.36f);
+  h.r = 0.4f;
+  ASSERT_EQ(build_cover(&h, 1, 0.2f, cover), Status::Ok);
+  std::memset(static_cast<void*>(&ws), 0x5A, sizeof ws);
+  EXPECT_EQ(run_known_answer_tests<float>(set, ws, cover), SelftestResult::Pass);
+  const FwConfig<float> c = default_config<float>();
+  SafetyParams<float> p;
+  EXPECT_EQ(run_selftest(c, p, set, ws, cover), SelftestResult::Pass);
+  FwConfig<float> bad = c;
+  bad.crc ^= 1u;
+  EXPECT_EQ(run_selftest(bad, p, set, ws, cover), SelftestResult::ConfigCrc);
 }
 
 }  // namespace

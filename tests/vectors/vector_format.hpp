@@ -159,22 +159,26 @@ class Reader {
 };
 
 // ---- header ---------------------------------------------------------------------------------
-inline void write_header(std::uint8_t (&h)[kHeaderBytes], std::uint32_t magic, std::uint32_t count) {
+// version / max_count: the defaults are this format's; the firmware replays (tests/replay) share
+// the framing with their own.
+inline void write_header(std::uint8_t (&h)[kHeaderBytes], std::uint32_t magic, std::uint32_t count,
+                         std::uint32_t version = kVectorFormatVersion) {
   Writer w(h, kHeaderBytes);
   w.u32(magic);
-  w.u32(kVectorFormatVersion);
+  w.u32(version);
   w.u32(count);
   w.u32(proto::crc32c(h, 12));
 }
 
 // Ok if magic, version and CRC match; count out.
-inline bool read_header(const std::uint8_t (&h)[kHeaderBytes], std::uint32_t magic, std::uint32_t& count) {
+inline bool read_header(const std::uint8_t (&h)[kHeaderBytes], std::uint32_t magic, std::uint32_t& count,
+                        std::uint32_t version = kVectorFormatVersion,
+                        std::uint32_t max_count = kMaxVectorsPerFile) {
   Reader r(h, kHeaderBytes);
   const std::uint32_t m = r.u32(), v = r.u32();
   count = r.u32();
   const std::uint32_t crc = r.u32();
-  return r.ok() && m == magic && v == kVectorFormatVersion && crc == proto::crc32c(h, 12) &&
-         count <= kMaxVectorsPerFile;
+  return r.ok() && m == magic && v == version && crc == proto::crc32c(h, 12) && count <= max_count;
 }
 
 // ---- vector payload -------------------------------------------------------------------------
