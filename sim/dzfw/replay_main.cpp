@@ -3,7 +3,7 @@
 //                                              tests (tests/firmware/fw_harness.hpp), deterministic
 //   run FILE.dzfr --out OUT.dzfo               replay through the host float build; every cycle's
 //                                              outputs must equal the recorded ones bit for bit
-//   compare FILE.dzfr OUT.dzfo [--budget N] [--report DIR]
+//   compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]
 //                                              outputs of another replay (the target image
 //                                              dz_fw_replay) against the recording, bit for bit,
 //                                              and the instructions per step() against N
@@ -26,13 +26,15 @@ using H = fw::test::Harness<float>;
 const char* kUsage =
     "usage: dzfw-replay generate --scene ci|full --out FILE.dzfr\n"
     "       dzfw-replay run FILE.dzfr --out OUT.dzfo\n"
-    "       dzfw-replay compare FILE.dzfr OUT.dzfo [--budget INSTRUCTIONS] [--report DIR]\n"
+    "       dzfw-replay compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]\n"
     "  scenes: ci   boot, clean run, a human walking into the zone, vision blind, a cycle\n"
     "               overrun with refused and accepted resets (about 2 500 cycles)\n"
     "          full ci, then every fault of the firmware tests in turn and 10^4 clean cycles\n"
     "               (about 24 000 cycles)\n"
-    "  budget: instructions per step() (default 480000: 1 ms of a 480 MHz Cortex-M7 at one\n"
-    "          instruction per clock, docs/firmware.md \"Cycle time\")\n"
+    "  --budget N           instructions per step() of every cycle but SELFTEST (default 480000:\n"
+    "                       the 1 ms cycle budget of a 480 MHz Cortex-M7 at one instruction per\n"
+    "                       clock, docs/firmware.md \"Cycle time\"); 0: report only\n"
+    "  --selftest-budget N  the same for the SELFTEST cycle (default 480000); 0: report only\n"
     "exit: 0 ok, 1 parity mismatch or budget exceeded, 2 usage or file error\n";
 
 int usage(const char* what) {
@@ -229,9 +231,11 @@ std::uint32_t median(std::vector<std::uint32_t> v) {
 
 int cmd_compare(const std::vector<std::string>& a) {
   std::string in, res, report;
-  std::uint32_t budget = 480000;
+  std::uint32_t budget = 480000, selftest_budget = 480000;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == "--budget" && i + 1 < a.size()) budget = static_cast<std::uint32_t>(std::strtoul(a[++i].c_str(), nullptr, 10));
+    else if (a[i] == "--selftest-budget" && i + 1 < a.size())
+      selftest_budget = static_cast<std::uint32_t>(std::strtoul(a[++i].c_str(), nullptr, 10));
     else if (a[i] == "--report" && i + 1 < a.size()) report = a[++i];
     else if (a[i].rfind("--", 0) != 0 && in.empty()) in = a[i];
     else if (a[i].rfind("--", 0) != 0 && res.empty()) res = a[i];
@@ -290,12 +294,21 @@ int cmd_compare(const std::vector<std::string>& a) {
     state_before = got.state;
   }
   if (csv != nullptr) std::fclose(csv);
-  const bool over = worst > budget || selftest > budget;
-  std::printf("dzfw-replay: %u cycles, %u parity mismatches; instructions per step(): median %u, worst %u "
-              "(cycle %u) excluding SELFTEST; RUN median %u, PROTECTIVE_STOP median %u; SELFTEST cycle %u "
-              "(cycle %u); budget %u: %s; stack high water max %u B\n",
-              r.file.count, mismatches, median(all), worst, worst_at, median(run), median(stopped), selftest,
-              selftest_at, budget, over ? "EXCEEDED" : "within", max_stack);
+  const bool over = (budget != 0 && worst > budget) || (selftest_budget != 0 && selftest > selftest_budget);
+  const auto above = [&](std::uint32_t n) {
+    return std::count_if(all.begin(), all.end(), [n](std::uint32_t x) { return x > n; });
+  };
+  std::printf("dzfw-replay: %u cycles, %u parity mismatches (outputs bit-identical to the recording: %s)\n",
+              r.file.count, mismatches, mismatches == 0 ? "yes" : "NO");
+  std::printf("dzfw-replay: instructions per step(): median %u, worst %u (cycle %u) excluding SELFTEST; "
+              "RUN median %u (%zu cycles), PROTECTIVE_STOP median %u (%zu cycles); SELFTEST worst %u (cycle %u)\n",
+              median(all), worst, worst_at, median(run), run.size(), median(stopped), stopped.size(), selftest,
+              selftest_at);
+  std::printf("dzfw-replay: cycles above 480000 instructions (1 ms at 480 MHz): %ld, above 960000 (2 ms): %ld; "
+              "stack high water max %u B\n",
+              long(above(480000)), long(above(960000)), max_stack);
+  std::printf("dzfw-replay: budget %u (0 = report only), SELFTEST budget %u: %s\n", budget, selftest_budget,
+              over ? "EXCEEDED" : "within");
   return mismatches == 0 && !over ? 0 : 1;
 }
 

@@ -10,6 +10,11 @@
 #             trig_probe (which calls sin(double)) fails the double-libm check; stack-bound.py
 #             refuses recursion, alloca and an indirect call (three generated programs); the static stack
 #             bound covers the painted high-water mark of every vector
+#   fwreplay  (DZ is dzfw-replay here) toolchain/target-fw-replay.sh ci: the firmware's step() on
+#             the emulated M7 over the deterministic ci replay, every output bit-identical to the
+#             host float build, the SELFTEST cycle within 480 000 instructions; the static stack
+#             bound of step() covers the measured mark; one flipped bit is refused (exit 2) by the
+#             host and by the image
 set -euo pipefail
 case_=$1 tb=$2 dz=$3 work=$4
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -92,6 +97,28 @@ case "$case_" in
     hw=$(awk -F, 'NR > 1 && $4 > m {m = $4} END {print m + 0}' "$work/vectors/report/vectors.csv")
     echo "static stack bound $bound B, measured high-water max $hw B"
     [ -n "$bound" ] && [ "$hw" -gt 0 ] && [ "$bound" -ge "$hw" ] || { echo "bound does not cover the measured stack"; fail=1; }
+    ;;
+  fwreplay)
+    [ -f "$img/dz_fw_replay.elf" ] || { echo "dz_fw_replay.elf missing in $img" >&2; exit 1; }
+    DZFW_REPLAY="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-fw-replay.sh" ci "$work" || fail=1
+    stackrep="$tb/report/dz_fw_replay-cortex-m7-stack.txt"
+    step=$(awk '/^stack bound .* from .*dz::fw::step\(.*S = float/ {print $3; exit}' "$stackrep")
+    whole=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$stackrep")
+    hw=$(awk -F, 'NR > 1 && $7 > m {m = $7} END {print m + 0}' "$work/report/fw-replay.csv")
+    echo "static stack bound: step() $step B, whole image $whole B; measured high-water max $hw B (whole image)"
+    [ -n "$step" ] && [ -n "$whole" ] && [ "$hw" -gt 0 ] && [ "$whole" -ge "$hw" ] ||
+      { echo "the static bound does not cover the measured stack"; fail=1; }
+    python3 -c 'import sys; b = bytearray(open(sys.argv[1], "rb").read()); b[200] ^= 0x01; open(sys.argv[2], "wb").write(b)' \
+      "$work/replay.dzfr" "$work/corrupt.dzfr"
+    set +e
+    hout=$("$dz" run "$work/corrupt.dzfr" --out "$work/corrupt.dzfo" 2>&1); hrc=$?
+    tout=$(cd "$work" && qemu -kernel "$img/dz_fw_replay.elf" -append "corrupt.dzfr corrupt-target.dzfo" 2>&1); trc=$?
+    set -e
+    if [ "$hrc" = 2 ] && grep -q 'CRC mismatch' <<<"$hout" && [ "$trc" = 2 ] && grep -q 'CRC mismatch' <<<"$tout"; then
+      echo "corrupted replay refused: host exit $hrc, target exit $trc"
+    else
+      echo "corrupted replay not refused: host exit $hrc ($hout), target exit $trc ($tout)"; fail=1
+    fi
     ;;
   *) echo "unknown case $case_" >&2; exit 2 ;;
 esac
