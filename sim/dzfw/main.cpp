@@ -19,6 +19,7 @@
 #include "firmware/protocol/human_frame.hpp"
 #include "hal/host/posix_clock.hpp"
 #include "sim/dzfw/config_file.hpp"
+#include "sim/dzfw/replay_io.hpp"
 #include "sim/emu/link_io.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ const char* kUsage =
     "  --epoch-us T    log times relative to CLOCK_MONOTONIC T us (the emulators' scenario time)\n"
     "  --robot-delay-us U, --vision-delay-us U\n"
     "                  black-channel delay-growth bounds (docs/protocol.md 8.1: 1000, 20000)\n"
+    "  --record FILE   record every cycle's step() inputs and outputs (docs/firmware-replay.md)\n"
     "exit: 0 clean stop, 1 runtime failure, 2 usage or configuration error\n";
 
 const char* state_name(dz::fw::SafetyState s) {
@@ -90,7 +92,7 @@ std::uint64_t thread_cpu_us() {
 
 int main(int argc, char** argv) {
   using namespace dz;
-  std::string robot_spec, vision_spec, config_path;
+  std::string robot_spec, vision_spec, config_path, record_path;
   double max_seconds = 0;
   unsigned cell = 1;
   std::uint64_t epoch_us = 0;  // log time base (CLOCK_MONOTONIC us); 0: dzfw's start
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
     if (a == "--robot") robot_spec = val();
     else if (a == "--vision") vision_spec = val();
     else if (a == "--config") config_path = val();
+    else if (a == "--record") record_path = val();
     else if (a == "--max-seconds") max_seconds = std::atof(val().c_str());
     else if (a == "--robot-delay-us") robot_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
     else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
@@ -125,6 +128,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dzfw: %s\n", err.c_str());
     return 2;
   }
+  fwhost::ReplayRecorder recorder;  // --record: the replay of this run (docs/firmware-replay.md)
+  if (!record_path.empty() && !recorder.open(record_path, cfg, err)) {
+    std::fprintf(stderr, "dzfw: %s\n", err.c_str());
+    return 2;
+  }
+  std::uint64_t record_errors = 0;
   emu::PduLink robot, vision;
   if (!robot.open(robot_spec, err) || !vision.open(vision_spec, err)) {
     std::fprintf(stderr, "dzfw: %s\n", err.c_str());
@@ -215,6 +224,7 @@ int main(int argc, char** argv) {
       }
     }
     // 3-6: the executive.
+    const fw::Micros passed_last_cycle_us = last_cycle_us;  // for --record
     const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);
     // step()'s duration, judged by the next step() against the budget: its CPU time, because on
@@ -223,6 +233,7 @@ int main(int argc, char** argv) {
     // not have; the wall-clock lateness is reported apart (missed_periods, worst_wake_late_us).
     last_cycle_us = thread_cpu_us() - cpu0;
     ++cycles;
+    if (recorder.is_open() && !recorder.add(g_in, now, passed_last_cycle_us, out, g_fw)) ++record_errors;
     // 7: encode and send.
     std::uint8_t buf[proto::kDiagnosticsPduBytes];
     const proto::SpeedCommandPdu cmd = fw::command_to_wire(out.cmd);
@@ -273,6 +284,12 @@ int main(int argc, char** argv) {
   std::printf("dzfw: summary vision accepted=%u lost=%u watchdog_expiries=%u rejects:%s\n",
               vision_rx.counters.n[0], vision_rx.lost, vision_rx.watchdog_expiries,
               rejects_text(vision_rx.counters.n).c_str());
+  if (recorder.is_open()) {
+    const std::uint32_t recorded = recorder.count();
+    const bool closed = recorder.close();
+    std::printf("dzfw: summary record %s cycles=%u errors=%llu%s\n", record_path.c_str(), recorded,
+                static_cast<unsigned long long>(record_errors), closed ? "" : " (cannot finish the file)");
+  }
   std::printf("dzfw: summary channel2 confirmed=%u limited=%u disagree=%u fault=%u\n", c.c2_verdicts[0],
               c.c2_verdicts[1], c.c2_verdicts[2], c.c2_verdicts[3]);
   return 0;

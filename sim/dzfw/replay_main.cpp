@@ -28,9 +28,9 @@ const char* kUsage =
     "       dzfw-replay run FILE.dzfr --out OUT.dzfo\n"
     "       dzfw-replay compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]\n"
     "  scenes: ci   boot, clean run, a human walking into the zone, vision blind, a cycle\n"
-    "               overrun with refused and accepted resets (about 2 500 cycles)\n"
-    "          full ci, then every fault of the firmware tests in turn and 10^4 clean cycles\n"
-    "               (about 24 000 cycles)\n"
+    "               overrun with refused and accepted resets (about 2 100 cycles)\n"
+    "          full ci, then every fault of the firmware tests in turn, 10^4 clean cycles and a\n"
+    "               human of 32 capsules (the vision capacity) walking into the zone (about 19 000)\n"
     "  --budget N           instructions per step() of every cycle but SELFTEST (default 480000:\n"
     "                       the 1 ms cycle budget of a 480 MHz Cortex-M7 at one instruction per\n"
     "                       clock, docs/firmware.md \"Cycle time\"); 0: report only\n"
@@ -129,6 +129,19 @@ void scene_full(Scene& s) {
     s.cycles(20);
   }
   s.cycles(10000);
+  // At the vision capacity: 32 capsules (the 6 of the human + 26 around the torso), walking
+  // into the zone and out again: the most expensive cycles of the scene.
+  h.extra_shapes = int(fw::kFwMaxHumanShapes) - 6;
+  s.cycles(200);
+  h.human_max_x = -1.0;
+  h.human_speed = 1.0;
+  h.human_phase = 0;
+  s.cycles(900);
+  h.human_max_x = -2.2;
+  h.human_min_x = -3.0;
+  h.human_phase = 0;
+  s.until([&] { return s.run_state(fw::SafetyState::Run); }, 2000);
+  s.cycles(50);
 }
 
 int cmd_generate(const std::vector<std::string>& a) {

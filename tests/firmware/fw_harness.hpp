@@ -42,6 +42,7 @@ struct Harness {
   bool robot_resync{false};  // the next accepted RobotState is a black-channel resync
   bool bad_shape{false}, plate{false};
   bool reverse{false};  // the robot runs its path backwards while reporting the forward q̇ₙ
+  int extra_shapes{0};  // capsules added around the torso (up to kFwMaxHumanShapes): cycle-time load
   double min_delta{1}, sum_delta{0};
   std::uint64_t run_cycles{0};
   // Host wall-clock time of step() alone (printed, never asserted: no timed tests).
@@ -84,6 +85,10 @@ struct Harness {
       h.n_vertices = 8;
       for (int i = 0; i < 8; ++i)
         h.v[i] = Vec3<S>(S(-2.3 + ((i & 1) ? 0.01 : -0.01)), S((i & 2) ? 0.6 : -0.6), S((i & 4) ? 1.5 : 0.3));
+    }
+    for (int k = 0; k < extra_shapes && v.n_shapes < kFwMaxHumanShapes; ++k) {  // bound: kFwMaxHumanShapes
+      const double a = 0.4 * k, z = 0.95 + 0.02 * k;
+      cap(x + 0.12 * std::cos(a), y + 0.12 * std::sin(a), z, x + 0.2 * std::cos(a), y + 0.2 * std::sin(a), z + 0.25, 0.07);
     }
     if (bad_shape) v.shapes[0].a = Vec3<S>(S(9.5), S(0), S(1));  // outside the core's domain
   }
