@@ -15,3 +15,7 @@ add_test(NAME test_executive_clean COMMAND bash ${PROJECT_SOURCE_DIR}/tests/core
                                    $<TARGET_FILE:test_executive> --gtest_filter=*Clean*)
 set_tests_properties(test_executive_clean PROPERTIES SKIP_RETURN_CODE ${DZ_TEST_SKIP_CODE})
 dz_set_test(test_executive_clean TIMEOUT 60)
+# The firmware replay format (tests/replay, docs/firmware-replay.md); < 1 s.
+dz_add_test(test_replay_format test_replay_format.cpp)
+target_link_libraries(test_replay_format PRIVATE dz_firmware)
+target_include_directories(test_replay_format PRIVATE ${PROJECT_SOURCE_DIR})
