@@ -37,6 +37,8 @@ TEST(FwReplayFormat, ConfigRecordCarriesEveryCrcField) {
   c.obey_tol[3] = 0.07f;
   c.stop_escalation_us = 1234567;
   c.cap_vertices = 15;
+  c.crc_reject_limit = 3;
+  c.crc_window_us = 7200000000ull;
   fw::seal_config(c);
   const std::vector<std::uint8_t> b = encode(c);
   Cfg d;
@@ -68,6 +70,7 @@ TEST(FwReplayFormat, CycleAtCapacityRoundTripsBitForBit) {
   in.robot.rx = fw::RxVerdict::Accepted;
   in.robot.seq = 41;
   in.robot.resync = true;
+  in.robot.crc_rejects = 2;
   in.robot.n_joints = 6;
   for (std::size_t i = 0; i < kMaxJoints; ++i) { in.robot.q[i] = 0.1f * float(i) - 0.3f; in.robot.qd_n[i] = -0.7f; }
   in.robot.controller = fw::ControllerStatus::Stopped;
@@ -106,6 +109,7 @@ TEST(FwReplayFormat, CycleAtCapacityRoundTripsBitForBit) {
   EXPECT_TRUE(parity_equal(e, o));
   EXPECT_EQ(back.robot.robot_time_us, in.robot.robot_time_us);
   EXPECT_TRUE(back.robot.resync);
+  EXPECT_EQ(back.robot.crc_rejects, 2);
   EXPECT_EQ(std::memcmp(back.robot.q, in.robot.q, sizeof in.robot.q), 0);
   EXPECT_EQ(back.vision.n_shapes, in.vision.n_shapes);
   EXPECT_EQ(back.vision.shapes[31].v[15], in.vision.shapes[31].v[15]);
@@ -113,7 +117,7 @@ TEST(FwReplayFormat, CycleAtCapacityRoundTripsBitForBit) {
   EXPECT_EQ(back.reset.token, 0x12345678u);
   // A shape count above the capacity, a vertex count above the capacity: refused.
   std::vector<std::uint8_t> bad(b.begin(), b.begin() + long(w.size()));
-  const std::size_t shape_count_at = 4 + 8 + 8 + 5 * 4 + 2 * 4 * kMaxJoints + 4 + 4 + 8 + 4 * 4 + 8 + 4;
+  const std::size_t shape_count_at = 4 + 8 + 8 + 6 * 4 + 2 * 4 * kMaxJoints + 4 + 4 + 8 + 5 * 4 + 8 + 4;
   ASSERT_EQ(bad[shape_count_at], fw::kFwMaxHumanShapes);
   bad[shape_count_at] = fw::kFwMaxHumanShapes + 1;
   Reader rb(bad.data(), bad.size());

@@ -28,7 +28,7 @@ using vec::Writer;
 
 inline constexpr std::uint32_t kMagicReplay = 0x52465A44u;   // "DZFR" little-endian
 inline constexpr std::uint32_t kMagicOutputs = 0x4F465A44u;  // "DZFO"
-inline constexpr std::uint32_t kReplayFormatVersion = 1u;
+inline constexpr std::uint32_t kReplayFormatVersion = 2u;  // 2: CRC reject-rate fields
 inline constexpr std::size_t kHeaderBytes = vec::kHeaderBytes;
 // A cycle at the firmware's capacities: 32 polytopes of 16 vertices, ~8 KiB.
 inline constexpr std::size_t kMaxReplayRecordBytes = 16u * 1024u;
@@ -144,6 +144,7 @@ inline bool encode_config(const Cfg& c, Writer& w) {
   w.f32s(c.obey_tol, kMaxJoints);
   w.u32(c.obey_trip_cycles); w.u32(c.actual_zone_trip_cycles); w.f32(c.standstill_tol);
   put_u64(w, c.stop_escalation_us); w.u32(c.diag_period_cycles);
+  w.u32(c.crc_reject_limit); put_u64(w, c.crc_window_us);
   w.u32(c.cap_shapes); w.u32(c.cap_vertices);
   w.u32(c.crc);
   return w.ok();
@@ -178,6 +179,7 @@ inline bool decode_config(Reader& r, Cfg& c) {
   r.f32s(c.obey_tol, kMaxJoints);
   c.obey_trip_cycles = r.u32(); c.actual_zone_trip_cycles = r.u32(); c.standstill_tol = r.f32();
   c.stop_escalation_us = get_u64(r); c.diag_period_cycles = r.u32();
+  c.crc_reject_limit = r.u32(); c.crc_window_us = get_u64(r);
   c.cap_shapes = r.u32(); c.cap_vertices = r.u32();
   c.crc = r.u32();
   return r.ok() && r.at_end();
@@ -231,6 +233,7 @@ inline bool encode_cycle(std::uint32_t index, const In& in, fw::Micros now, fw::
   put_u64(w, now);
   put_u64(w, last_cycle_us);
   w.u32(static_cast<std::uint32_t>(ro.rx)); w.u32(ro.reject_reason); w.u32(ro.seq); w.u32(ro.resync ? 1u : 0u);
+  w.u32(ro.crc_rejects);
   w.u32(static_cast<std::uint32_t>(ro.n_joints));
   w.f32s(ro.q, kMaxJoints);
   w.f32s(ro.qd_n, kMaxJoints);
@@ -239,6 +242,7 @@ inline bool encode_cycle(std::uint32_t index, const In& in, fw::Micros now, fw::
   put_u64(w, ro.robot_time_us);
   const bool shapes = vi.rx == fw::RxVerdict::Accepted;
   w.u32(static_cast<std::uint32_t>(vi.rx)); w.u32(vi.reject_reason); w.u32(vi.seq); w.u32(vi.resync ? 1u : 0u);
+  w.u32(vi.crc_rejects);
   put_u64(w, vi.latency_us);
   w.u32(static_cast<std::uint32_t>(vi.status));
   w.u32(shapes ? static_cast<std::uint32_t>(vi.n_shapes) : 0u);
@@ -258,6 +262,7 @@ inline bool decode_cycle(Reader& r, In& in, fw::Micros& now, fw::Micros& last_cy
   ro.reject_reason = static_cast<std::uint8_t>(r.u32());
   ro.seq = r.u32();
   ro.resync = r.u32() != 0;
+  ro.crc_rejects = static_cast<std::uint8_t>(r.u32());
   ro.n_joints = r.u32();
   if (ro.n_joints > kMaxJoints) r.fail();
   r.f32s(ro.q, kMaxJoints);
@@ -270,6 +275,7 @@ inline bool decode_cycle(Reader& r, In& in, fw::Micros& now, fw::Micros& last_cy
   vi.reject_reason = static_cast<std::uint8_t>(r.u32());
   vi.seq = r.u32();
   vi.resync = r.u32() != 0;
+  vi.crc_rejects = static_cast<std::uint8_t>(r.u32());
   vi.latency_us = get_u64(r);
   vi.status = get_enum<fw::SensorStatus>(r, 2);
   const std::uint32_t n = r.u32();
