@@ -106,11 +106,12 @@ void scene_ci(Scene& s) {
 void scene_full(Scene& s) {
   scene_ci(s);
   H& h = s.h;
+  // Not robot_rejected: the harness rejects with "CRC mismatch", and more than one CRC reject
+  // per hour is a protective stop for the rest of the window (docs/protocol.md 8.5).
   struct Fault { void (*inject)(H&); void (*clear)(H&); };
   const Fault faults[] = {
       {[](H& x) { x.vision_silent = true; }, [](H& x) { x.vision_silent = false; }},
       {[](H& x) { x.robot_silent = true; }, [](H& x) { x.robot_silent = false; }},
-      {[](H& x) { x.robot_rejected = true; }, [](H& x) { x.robot_rejected = false; }},
       {[](H& x) { x.freeze = true; }, [](H& x) { x.freeze = false; }},
       {[](H& x) { x.controller_fault = true; }, [](H& x) { x.controller_fault = false; }},
       {[](H& x) { x.q_offset0 = 7.0; }, [](H& x) { x.q_offset0 = 0.0; }},
