@@ -48,3 +48,9 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dz/fwsim_cmd.cpp APPEND PROPERTY
              DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              DZ_MOCAP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/mocap")
+# dzfw-replay: firmware replays on the host (docs/firmware-replay.md): generate from the
+# firmware tests' closed loop, replay through the host float build, compare the target's outputs.
+add_executable(dzfw-replay ${CMAKE_CURRENT_SOURCE_DIR}/dzfw/replay_main.cpp)
+target_link_libraries(dzfw-replay PRIVATE dz_firmware)
+target_include_directories(dzfw-replay PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(dzfw-replay PRIVATE ${DZ_WARNINGS})

@@ -17,6 +17,7 @@
 #include "hal/host/posix_clock.hpp"
 #include "sim/dzfw/config_file.hpp"
 #include "sim/dzfw/fw_host.hpp"
+#include "sim/dzfw/replay_io.hpp"
 #include "sim/emu/link_io.hpp"
 
 namespace {
@@ -36,6 +37,7 @@ const char* kUsage =
     "  --check-config  load and validate the configuration, print its CRC, exit (0 ok, 2 refused)\n"
     "  --robot-delay-us U, --vision-delay-us U\n"
     "                  black-channel delay-growth bounds (docs/protocol.md 8.1: 1000, 20000)\n"
+    "  --record FILE   record every cycle's step() inputs and outputs (docs/firmware-replay.md)\n"
     "exit: 0 clean stop, 1 runtime failure, 2 usage or configuration error\n";
 
 // Static storage, as on the target (FwState ~70 kB).
@@ -53,7 +55,7 @@ std::uint64_t thread_cpu_us() {
 
 int main(int argc, char** argv) {
   using namespace dz;
-  std::string robot_spec, vision_spec, config_path;
+  std::string robot_spec, vision_spec, config_path, record_path;
   double max_seconds = 0;
   unsigned cell = 1;
   std::uint64_t epoch_us = 0;  // log time base (CLOCK_MONOTONIC us); 0: dzfw's start
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
     if (a == "--robot") robot_spec = val();
     else if (a == "--vision") vision_spec = val();
     else if (a == "--config") config_path = val();
+    else if (a == "--record") record_path = val();
     else if (a == "--max-seconds") max_seconds = std::atof(val().c_str());
     else if (a == "--robot-delay-us") robot_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
     else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
@@ -100,6 +103,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dzfw: %s\n", err.c_str());
     return 2;
   }
+  fwhost::ReplayRecorder recorder;  // --record: the replay of this run (docs/firmware-replay.md)
+  if (!record_path.empty() && !recorder.open(record_path, cfg, err)) {
+    std::fprintf(stderr, "dzfw: %s\n", err.c_str());
+    return 2;
+  }
+  std::uint64_t record_errors = 0;
   emu::PduLink robot, vision;
   if (!robot.open(robot_spec, err) || !vision.open(vision_spec, err)) {
     std::fprintf(stderr, "dzfw: %s\n", err.c_str());
@@ -136,6 +145,7 @@ int main(int argc, char** argv) {
     // 1-2: poll and decode the links through the black channel.
     links.poll(robot, vision, now, (double(now) - tlog0) * 1e-6, g_fw.state == fw::SafetyState::Fault, g_in);
     // 3-6: the executive.
+    const fw::Micros passed_last_cycle_us = last_cycle_us;  // for --record
     g_pre = g_fw;  // the state before step(), to re-measure a cycle that looks over budget
     const std::uint64_t cpu0 = thread_cpu_us();
     const fw::FwOutputs<float> out = fw::step(g_fw, cfg, g_in, now, last_cycle_us);
@@ -161,6 +171,7 @@ int main(int argc, char** argv) {
                   out.state == fw::SafetyState::Fault ? "refused" : "accepted", g_fw.counters.resets_accepted,
                   g_fw.counters.resets_refused);
     ++cycles;
+    if (recorder.is_open() && !recorder.add(g_in, now, passed_last_cycle_us, out, g_fw)) ++record_errors;
     // 7: encode and send.
     links.send(robot, g_fw, out, now);
     links.log_change(stdout, out, (double(now) - tlog0) * 1e-6);
@@ -186,5 +197,11 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(links.send_errors()), g_fw.diag_code,
               static_cast<unsigned long long>(remeasured), static_cast<unsigned long long>(worst_raw_cycle));
   links.print_summary(stdout, c);
+  if (recorder.is_open()) {
+    const std::uint32_t recorded = recorder.count();
+    const bool closed = recorder.close();
+    std::printf("dzfw: summary record %s cycles=%u errors=%llu%s\n", record_path.c_str(), recorded,
+                static_cast<unsigned long long>(record_errors), closed ? "" : " (cannot finish the file)");
+  }
   return 0;
 }
