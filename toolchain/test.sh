@@ -39,9 +39,9 @@ for preset in host-release host-asan; do
   phase "$preset build" cmake --build --preset "$preset" -j"$jobs"
   phase "$preset test" run_ctest "$preset"
 done
-# Fuzz smoke run (docs/fuzzing.md): builds the `fuzz` preset (7 libFuzzer targets of the protocol
+# Fuzz smoke run (docs/fuzzing.md): builds the `fuzz` preset (8 libFuzzer targets of the protocol
 # decoders, clang++ with ASan + UBSan) and runs each for DZ_FUZZ_SECONDS (default 20) from its
-# committed seed corpus, two at a time on 2 cores. Adds about 40 s of build and 4 x 20 s = 80 s of run.
+# committed seed corpus, two at a time on 2 cores. Adds about 40 s of build and 4 rounds x 20 s = 80 s of run.
 phase "fuzz configure" cmake --preset fuzz
 phase "fuzz build" cmake --build --preset fuzz -j"$jobs"
 phase "fuzz run" bash tests/fuzz/run.sh --no-build "${DZ_FUZZ_SECONDS:-20}"
