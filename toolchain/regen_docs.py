@@ -336,9 +336,9 @@ DELTA_ROWS = [
     ("Capsules_Sampled", "Sampled hull 200, own GJK"),
     ("Capsules_Exact", "Exact (32 round-cone pieces), own GJK"),
     ("Capsules_SampledLibccd", "paper's pipeline: sampled hull 200 + libccd GJKIntersect, same bisection"),
-    ("Triangles_Analytic", "360 triangles: Analytic, own GJK (default)"),
+    ("Triangles_Analytic", "360 triangles: Analytic, library default (closed form for triangles)"),
     ("Triangles_AnalyticCold", "360 triangles: own GJK, cold"),
-    ("Triangles_AnalyticShared", "360 triangles: Analytic, own GJK, `exact_per_link = false`"),
+    ("Triangles_AnalyticShared", "360 triangles: Analytic, default + `exact_per_link = false`"),
     ("Triangles_Sampled", "360 triangles: Sampled hull 200, own GJK"),
     ("Triangles_SampledLibccd", "360 triangles: sampled hull 200 + libccd"),
 ]
@@ -400,7 +400,8 @@ INSTR_ROWS = [  # (bench_delta_count arguments, label)
     (["exact"], "Exact (32 round-cone pieces)"),
     (["sampled"], "Sampled hull 200, own GJK"),
     (["libccd"], "paper's pipeline: sampled hull 200 + libccd GJKIntersect, same bisection"),
-    (["default", "triangles"], "360 triangles: library default (GJK for triangles)"),
+    (["default", "triangles"], "360 triangles: library default (closed form for triangles, clustered broad phase)"),
+    (["gjk", "triangles"], "360 triangles: own GJK narrow phase (`NarrowPhase::Gjk`)"),
 ]
 
 
@@ -466,8 +467,8 @@ def perf_gjk(ctx):
     o, g = res.get("BM_Own_AnalyticDZ_vs_Poly100"), res.get("BM_CcdGjk_AnalyticDZ_vs_Poly100")
     if o and g:
         r = o["cpu_us"] / g["cpu_us"]
-        lines += ["", f"Goal own / libccd GJK ≤ 0.5 on the analytic DZ vs a 100-vertex polytope: "
-                  f"{'met' if r <= 0.5 else 'NOT met'} in this run ({r:.2f} at load average {load()})."]
+        lines += ["", f"Goal own / libccd GJK ≤ 0.33 (issue 12; issue 3 had ≤ 0.5) on the analytic DZ vs a 100-vertex polytope: "
+                  f"{'met' if r <= 0.33 else 'NOT met'} in this run ({r:.2f} at load average {load()})."]
     extra = [(k, l) for k, l in (("BM_Own_AnalyticDZ_vs_Poly100_float", "float (the target precision)"),
                                  ("BM_Own_AnalyticDZ_vs_Poly100_distance", "`gjk_distance` (full distance, witnesses)"))
              if k in res]

@@ -29,7 +29,8 @@ enum class ZoneMethod : std::uint8_t { Analytic, Sampled, Exact };
 // Narrow phase of the round-cone methods (Analytic, Exact) against points/spheres/capsules:
 // ClosedForm (swept_distance.hpp, exact O(1), default since issue 12: same deltas as GJK on the
 // benchmark at a sixth of the support work, and its overlap depth feeds the certified steps) or
-// Gjk (own GJK, with warm start); triangles and polytopes always use GJK.
+// Gjk (own GJK, with warm start); polytopes always use GJK, triangles too with Gjk (ClosedForm:
+// closed form for well-conditioned triangles since issue 12, swept_triangle.hpp).
 enum class NarrowPhase : std::uint8_t { Gjk, ClosedForm };
 
 template <class S>
@@ -361,17 +362,33 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     const S k_hi0 = law.zone_scale(hi0) / beta[i];
     const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
     S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
-    for (std::size_t j = 0; j < set.size(); ++j) {  // bound: kMaxShapes
-      if constexpr (Zone::kCertified) {
-        const S m = ok_hi ? zone.broad_margin(set.shape(j).bound) : S(0);
-        if (m > S(0)) {  // same test as may_touch
-          noncand_lb = std::fmin(noncand_lb, m);
-          continue;
+    // Two levels (obstacle_set.hpp clusters): a cluster whose sphere the zone clears is skipped
+    // whole (its margin bounds every member's distance from below), else its members are tested.
+    const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
+    for (std::size_t g = 0; g < set.cluster_count(); ++g) {  // bound: kMaxObstacleClusters
+      if (clustered) {
+        if constexpr (Zone::kCertified) {
+          const S m = zone.broad_margin(set.cluster_bound(g));
+          if (m > S(0)) {
+            noncand_lb = std::fmin(noncand_lb, m);
+            continue;
+          }
+        } else {
+          if (!zone.may_touch(set.cluster_bound(g))) continue;
         }
-      } else {
-        if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) continue;
       }
-      cand[n_cand++] = static_cast<std::uint16_t>(j);
+      for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j) {  // bound: kObstacleClusterSize
+        if constexpr (Zone::kCertified) {
+          const S m = ok_hi ? zone.broad_margin(set.shape(j).bound) : S(0);
+          if (m > S(0)) {  // same test as may_touch
+            noncand_lb = std::fmin(noncand_lb, m);
+            continue;
+          }
+        } else {
+          if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) continue;
+        }
+        cand[n_cand++] = static_cast<std::uint16_t>(j);
+      }
     }
     const std::size_t n_cand0 = n_cand;
     // Certified steps (Zone::kCertified): per-pair bounds in k, reset for this link.
@@ -494,8 +511,15 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       // The limiting obstacle of the limiting link first: sep is then small and prunes the rest.
       const int h = n == 0 ? hit_of[i] : -1;
       const std::size_t j0 = h >= 0 && std::size_t(h) < set.size() ? std::size_t(h) : 0;
+      // Clusters: one gap per cluster (a lower bound of each member's), tested before the member's.
+      const bool clustered = set.size() >= kObstacleClusterMinShapes;
+      if (clustered) {
+        for (std::size_t g = 0; g < set.cluster_count(); ++g)  // bound: kMaxObstacleClusters
+          ws.cluster_gap[g] = lower_bound_to_float(zone.gap_lower_bound(set.cluster_bound(g)));
+      }
       for (std::size_t m = 0; m < set.size() && sep > S(0); ++m) {  // bound: kMaxShapes
         const std::size_t j = (j0 + m) % set.size();
+        if (clustered && S(ws.cluster_gap[j / kObstacleClusterSize]) >= sep) continue;
         if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
         if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
         // The link's certified free bounds (certified_distance) prune as well.

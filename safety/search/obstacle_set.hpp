@@ -5,7 +5,8 @@
 // applied through the support function, h'(d) = h(d) + rho |d|, i.e. the stored shape is the
 // Minkowski sum shape + B(0, rho): a superset of the input (conservative).
 // Every shape also keeps its caller-visible input index (DeltaResult::limiting_obstacle) and an
-// inflated bounding sphere for the broad phase; the set keeps one sphere enclosing them all.
+// inflated bounding sphere for the broad phase; the set keeps one sphere enclosing them all, and
+// one per cluster of kObstacleClusterSize consecutive shapes (the broad phase's first level).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +30,16 @@ inline bool in_coordinate_domain(const Vec3<S>& p) {
 }
 
 enum class ObstacleKind : std::uint8_t { Point, Sphere, Capsule, Triangle, Polytope };
+
+// Broad-phase clusters (issue 12): shapes [g K, (g + 1) K) in storage order form cluster g, with a
+// sphere that encloses their inflated bounding spheres; a zone that clears the cluster's sphere
+// clears all K members with one test. Consecutive adds of one body part (a capsule's triangles)
+// make tight clusters; any order is correct, only slower. The search uses them for sets of at
+// least kObstacleClusterMinShapes shapes (below that the extra test does not pay).
+inline constexpr std::size_t kObstacleClusterSize = 8;
+inline constexpr std::size_t kObstacleClusterMinShapes = 4 * kObstacleClusterSize;
+inline constexpr std::size_t kMaxObstacleClusters =
+    (kMaxShapes + kObstacleClusterSize - 1) / kObstacleClusterSize;
 
 // One stored shape. Point/Sphere/Capsule are kept as a "swept segment" core [a, b] with total
 // radius r + rho (r = 0 for points, a = b for points and spheres); Triangle keeps its 3 vertices
@@ -129,6 +140,17 @@ class ObstacleSet {
   const Vec3<S>& pool_vertex(std::size_t i) const { return pool_[i]; }
   // Sphere that contains every inflated shape (meaningless if empty()).
   const BoundingSphere<S>& overall_bound() const { return overall_; }
+  // Clusters (kObstacleClusterSize consecutive shapes): count, sphere enclosing the inflated
+  // bounding spheres of shapes [cluster_begin(g), cluster_end(g)).
+  std::size_t cluster_count() const {
+    return (n_ + kObstacleClusterSize - 1) / kObstacleClusterSize;
+  }
+  const BoundingSphere<S>& cluster_bound(std::size_t g) const { return clusters_[g]; }
+  static std::size_t cluster_begin(std::size_t g) { return g * kObstacleClusterSize; }
+  std::size_t cluster_end(std::size_t g) const {
+    const std::size_t e = (g + 1) * kObstacleClusterSize;
+    return e < n_ ? e : n_;
+  }
 
   // Support mapping of inflated shape i: h_i(d) + rho_i |d|  (d need not be unit).
   Vec3<S> support(std::size_t i, const Vec3<S>& d) const {
@@ -189,6 +211,10 @@ class ObstacleSet {
     for (std::size_t i = 0; i < n_vertices_; ++i) {  // bound: kMaxObstacleVertices
       if (!is_finite(pool_[i])) return Status::NonFinite;
       if (!in_coordinate_domain(pool_[i])) return Status::OutOfRange;
+    }
+    for (std::size_t g = 0; g < cluster_count(); ++g) {  // bound: kMaxObstacleClusters
+      if (!is_finite(clusters_[g].c) || !is_finite(clusters_[g].r)) return Status::NonFinite;
+      if (clusters_[g].r < S(0)) return Status::OutOfRange;
     }
     return Status::Ok;
   }
@@ -277,32 +303,32 @@ class ObstacleSet {
       return Status::NonFinite;
     return commit(s, index);
   }
-  // Stores the shape, grows the overall sphere (exact enclosing sphere of the old sphere and the
-  // new one, with a relative slack so rounding never makes it smaller than the true enclosure).
+  // Sphere enclosing `all` and `s` (exact enclosing sphere of the two, with a relative slack so
+  // rounding never makes it smaller than the true enclosure).
+  static BoundingSphere<S> enclose(const BoundingSphere<S>& all, const BoundingSphere<S>& s) {
+    const Vec3<S> dc = s.c - all.c;
+    const S dist = dc.norm();
+    if (!(dist + s.r > all.r)) return all;
+    if (dist + all.r <= s.r) return s;
+    const S new_r = S(0.5) * (all.r + dist + s.r);
+    const Vec3<S> new_c = all.c + ((new_r - all.r) / dist) * dc;
+    const S sl = S(16) * eps<S>() * (S(1) + new_c.template lpNorm<Eigen::Infinity>() + new_r);
+    return BoundingSphere<S>{new_c, new_r + sl};
+  }
+  // Stores the shape, grows the overall sphere and the sphere of its cluster.
   Status commit(ObstacleShape<S>& s, int index) {
     const S slack = S(16) * eps<S>() * (S(1) + s.bound.c.template lpNorm<Eigen::Infinity>() + s.bound.r);
     s.bound.r += slack;
     s.input_index = index >= 0 ? index : next_ordinal_;
-    BoundingSphere<S> all = overall_;
-    if (n_ == 0) {
-      all = s.bound;
-    } else {
-      const Vec3<S> dc = s.bound.c - all.c;
-      const S dist = dc.norm();
-      if (dist + s.bound.r > all.r) {
-        if (dist + all.r <= s.bound.r) {
-          all = s.bound;
-        } else {
-          const S new_r = S(0.5) * (all.r + dist + s.bound.r);
-          const Vec3<S> new_c = all.c + ((new_r - all.r) / dist) * dc;
-          const S sl = S(16) * eps<S>() * (S(1) + new_c.template lpNorm<Eigen::Infinity>() + new_r);
-          all.c = new_c;
-          all.r = new_r + sl;
-        }
-      }
-    }
-    if (!is_finite(all.c) || !is_finite(all.r) || !is_finite(s.bound.r)) return Status::NonFinite;
+    const BoundingSphere<S> all = n_ == 0 ? s.bound : enclose(overall_, s.bound);
+    const std::size_t g = n_ / kObstacleClusterSize;
+    const BoundingSphere<S> cl =
+        n_ % kObstacleClusterSize == 0 ? s.bound : enclose(clusters_[g], s.bound);
+    if (!is_finite(all.c) || !is_finite(all.r) || !is_finite(s.bound.r) || !is_finite(cl.c) ||
+        !is_finite(cl.r))
+      return Status::NonFinite;
     overall_ = all;
+    clusters_[g] = cl;
     shapes_[n_++] = s;
     ++next_ordinal_;
     return Status::Ok;
@@ -317,6 +343,7 @@ class ObstacleSet {
   Status tol_status_{Status::Ok};  // the touch tolerance's verdict, fixed at construction
   Status status_{Status::Ok};      // sticky: first refusal since construction or clear()
   BoundingSphere<S> overall_{};
+  BoundingSphere<S> clusters_[kMaxObstacleClusters]{};
 };
 
 // Support-mapping view of one inflated obstacle, the B argument of gjk_distance/gjk_intersect.

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "safety/core/capacities.hpp"
+#include "safety/search/obstacle_set.hpp"
 #include "safety/search/zone_policies.hpp"
 
 namespace dz {
@@ -31,6 +32,8 @@ struct SearchWorkspace {
   // far (the separation pass prunes with them).
   FreeBound free[2][kMaxShapes];
   float kcoll[kMaxShapes];
+  // Separation pass: the broad gap of each obstacle cluster (obstacle_set.hpp), rounded down.
+  float cluster_gap[kMaxObstacleClusters];
 };
 
 }  // namespace dz

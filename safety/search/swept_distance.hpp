@@ -4,13 +4,16 @@
 // c = R_b - R_a (the convex hull of two convex sets is U_l (l A + (1-l) B)), and the capsule is
 // U_t B(c_a + t b, r). So dist = min_{l,t in [0,1]} f(l,t) - r with the CONVEX function
 //   f(l, t) = |p + l a - t b| - R_a - l c,   p = o_a - c_a.
-// Its minimum lies on an edge (t = 0, 1 or l = 0, 1) or at the interior stationary point, which is
-// the minimum over l of the t-reduced problem (projection orthogonal to b). Every 1-D problem
+// The t-reduced problem (min over l in [0,1] and t in R, by projection orthogonal to b) gives the
+// minimum when its t is in [0,1], else the edge t = 0 or t = 1 on its side holds one (convexity;
+// issue 12: one or two 1-D problems instead of three plus two point-segment distances). Every 1-D problem
 // min_l |p + l a| - c l is solved exactly from its candidates {0, 1, kink, stationary roots}.
 // Every candidate value is f at a feasible point, so rounding can only lift the result by the
 // rounding of one evaluation; callers add kSweptSlack-scaled slack (collision when <= slack).
 // Status: an optional narrow phase (SearchConfig::narrow = NarrowPhase::ClosedForm); cross-checked
 // against GJK and brute force in tests/search/test_delta_search_swept.cpp.
+// Candidates (issue 12): each 1-D problem evaluates l = 0, 1 and its one stationary point clamped
+// to [0,1]; the square evaluates the t-reduced problem and at most one edge.
 #pragma once
 #include <cmath>
 #include <limits>
@@ -40,25 +43,17 @@ inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
   const S aa = a.squaredNorm();
   if (aa > S(0)) {
     const S l0 = -p.dot(a) / aa;  // closest axis point to the origin (the kink when q = 0)
-    eval(l0);
     const S k2 = aa - c * c;      // g'(l) = q.a/|q| - c has a root only if |c| < |a|
     if (k2 > S(0)) {
+      // q = perp + (l - l0) a, so g'(l) = (l - l0)|a|^2/|q| - c vanishes only on c's side of l0:
+      // the one root l0 + sign(c) h; the convex g's minimum on [0,1] is at it clamped.
       const Vec3<S> perp = p + l0 * a;  // component of p orthogonal to a
       const S h = std::fabs(c) * perp.norm() / (std::sqrt(aa) * std::sqrt(k2));
-      eval(l0 + h);
-      eval(l0 - h);
-    }
+      const S l = c < S(0) ? l0 - h : l0 + h;
+      eval(l < S(0) ? S(0) : (l > S(1) ? S(1) : l));
+    }  // else |c| >= |a|: g is monotone, its minimum is at l = 0 or 1
   }
   return best;
-}
-
-// Distance from point x to segment [a, a + b].
-template <class S>
-inline S point_segment(const Vec3<S>& x, const Vec3<S>& a, const Vec3<S>& b) {
-  const S bb = b.squaredNorm();
-  S t = bb > S(0) ? (x - a).dot(b) / bb : S(0);
-  t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);
-  return (x - a - t * b).norm();
 }
 
 }  // namespace swept_detail
@@ -75,18 +70,27 @@ inline S round_cone_capsule_gap(const DangerZone<S>& z, const Vec3<S>& ca, const
   const Vec3<S> a = z.o_b - z.o_a;
   const Vec3<S> b = cb - ca;
   const S c = z.R_b - z.R_a;
-  S f = min_norm_minus_linear(p, a, c).value;          // t = 0
-  f = std::fmin(f, min_norm_minus_linear(Vec3<S>(p - b), a, c).value);  // t = 1
-  f = std::fmin(f, swept_detail::point_segment(z.o_a, ca, b));          // l = 0
-  f = std::fmin(f, swept_detail::point_segment(z.o_b, ca, b) - c);      // l = 1
+  // f is convex on the square, so the minimum over l in [0,1], t in R (the t-reduced problem)
+  // solves the square when its t lies in [0,1]; when it lies below 0 (above 1) the segment from
+  // it to the square's minimiser crosses the edge t = 0 (t = 1), where f is no larger: that
+  // edge's 1-D problem holds a minimiser (and the edges l = 0, 1 are inside those problems).
   const S bb = b.squaredNorm();
-  if (bb > S(0)) {  // interior: t eliminated by projecting orthogonally to b
-    const Vec3<S> pp = p - (p.dot(b) / bb) * b;
+  S f = std::numeric_limits<S>::quiet_NaN();
+  if (!(bb > S(0))) {  // sphere or point: f does not depend on t
+    f = min_norm_minus_linear(p, a, c).value;
+  } else {
+    const Vec3<S> pp = p - (p.dot(b) / bb) * b;  // interior: t eliminated by projecting
     const Vec3<S> ap = a - (a.dot(b) / bb) * b;
     const swept_detail::Min1<S> m = min_norm_minus_linear(pp, ap, c);
-    S t = (p + m.arg * a).dot(b) / bb;
-    t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);  // feasible point: value is an upper bound
-    f = std::fmin(f, (p + m.arg * a - t * b).norm() - c * m.arg);
+    const S t_free = (p + m.arg * a).dot(b) / bb;
+    const S t = t_free < S(0) ? S(0) : (t_free > S(1) ? S(1) : t_free);
+    f = (p + m.arg * a - t * b).norm() - c * m.arg;  // feasible point: an upper bound
+    if (t_free < S(0))
+      f = std::fmin(f, min_norm_minus_linear(p, a, c).value);  // edge t = 0
+    else if (t_free > S(1))
+      f = std::fmin(f, min_norm_minus_linear(Vec3<S>(p - b), a, c).value);  // edge t = 1
+    else if (!(t_free == t_free))
+      f = std::numeric_limits<S>::quiet_NaN();  // -> collision below
   }
   const S gap = f - z.R_a - r;
   return (std::isnan(f) || std::isnan(gap)) ? -std::numeric_limits<S>::infinity() : gap;

@@ -16,6 +16,7 @@
 #include "safety/gjk/gjk.hpp"
 #include "safety/search/obstacle_set.hpp"
 #include "safety/search/swept_distance.hpp"
+#include "safety/search/swept_triangle.hpp"
 
 namespace dz {
 
@@ -117,7 +118,10 @@ inline S gjk_separation(const GjkResult<S>& g) {
 }
 
 // Narrow phase of one round cone vs obstacle j: closed form for swept kinds when enabled
-// (counted as 2 support-call units so the WCET formula still bounds it), else GJK.
+// (counted as 2 support-call units so the WCET formula still bounds it), and for well-conditioned
+// triangles (swept_triangle.hpp: three round cone - segment gaps and the face, counted as
+// kTriangleClosedFormUnits = 4 x 2 <= G units), else GJK.
+inline constexpr std::uint32_t kTriangleClosedFormUnits = 8;
 template <class S>
 inline bool is_swept(const ObstacleShape<S>& s) {
   return s.kind == ObstacleKind::Point || s.kind == ObstacleKind::Sphere ||
@@ -132,6 +136,23 @@ struct PairCertificate {
   S lb{0};
   S depth{0};
 };
+// Closed form of a well-conditioned triangle (swept_triangle.hpp); false: not conditioned (GJK).
+// Certificates as for the swept kinds: every candidate is the value at a feasible point.
+template <class S>
+bool triangle_closed_form_collides(const DangerZone<S>& z, const ObstacleShape<S>& s,
+                                   std::uint32_t& calls, PairCertificate<S>* cert, bool& hit) {
+  const S kappa = triangle_closed_form_kappa(s.a, s.b, s.c);
+  if (!(kappa > S(0))) return false;
+  calls += kTriangleClosedFormUnits;
+  const S gap = round_cone_triangle_gap(z, s.a, s.b, s.c, s.inflate);
+  const S slack = round_cone_triangle_slack(z, s.a, s.b, s.c, s.inflate, kappa);
+  hit = !(gap > slack);  // NaN -> collision
+  if (cert != nullptr) {
+    cert->lb = hit ? S(0) : gap - slack;
+    cert->depth = (hit && gap + slack < S(0)) ? -(gap + slack) : S(0);
+  }
+  return true;
+}
 template <class S>
 inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std::size_t j,
                           bool closed_form, std::uint32_t& calls, WarmEntry* warm = nullptr,
@@ -149,6 +170,10 @@ inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std
       cert->depth = (hit && gap + slack < S(0)) ? -(gap + slack) : S(0);
     }
     return hit;
+  }
+  if (closed_form && s.kind == ObstacleKind::Triangle) {  // well-conditioned: closed form
+    bool hit = false;
+    if (triangle_closed_form_collides(z, s, calls, cert, hit)) return hit;
   }
   GjkResult<S> g;
   if (warm == nullptr) {
@@ -180,6 +205,15 @@ inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::s
     calls += 2;
     const S g = round_cone_capsule_gap(z, s.a, s.b, s.radius) - round_cone_capsule_slack(z, s.a, s.b, s.radius);
     return g > S(0) ? g : S(0);
+  }
+  if (closed_form && s.kind == ObstacleKind::Triangle) {
+    const S kappa = triangle_closed_form_kappa(s.a, s.b, s.c);
+    if (kappa > S(0)) {
+      calls += kTriangleClosedFormUnits;
+      const S g = round_cone_triangle_gap(z, s.a, s.b, s.c, s.inflate) -
+                  round_cone_triangle_slack(z, s.a, s.b, s.c, s.inflate, kappa);
+      return g > S(0) ? g : S(0);
+    }
   }
   const Vec3<S> guess = warm != nullptr ? Vec3<S>(warm->axis.template cast<S>()) : Vec3<S>::Zero();
   const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j}, guess, stop_gap);

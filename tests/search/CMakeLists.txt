@@ -17,6 +17,7 @@ dz_add_test(test_safety_property_monotone test_safety_property_monotone.cpp LABE
 dz_add_test(test_safety_property_experiments test_safety_property_experiments.cpp LABELS property)
 target_link_libraries(test_safety_property_experiments PRIVATE dz_sim)  # sim/loop/paper_experiments
 dz_add_test(test_delta_search_swept test_delta_search_swept.cpp)
+dz_add_test(test_swept_triangle test_swept_triangle.cpp)  # 0.3 s Release
 dz_add_test(test_domain_limits test_domain_limits.cpp)
 dz_add_test(test_closed_form_domain test_closed_form_domain.cpp)
 dz_add_test(test_review_regressions test_review_regressions.cpp)
