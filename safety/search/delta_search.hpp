@@ -200,7 +200,7 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
   auto pair_collides = [&](std::size_t j) {
     if (S(pb.kcoll[j]) <= k) return true;  // proven colliding (nested zones)
     if (k < S(pb.free[j].kfree)) return false;  // proven free
-    const S m = zone.broad_margin(set.shape(j).bound);
+    const S m = zone.broad_margin(set.shape(j));
     if (m > S(0)) {  // the broad test proves it free, with margin m
       certify_free(pb, j, k, m);
       return false;
@@ -379,7 +379,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       }
       for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j) {  // bound: kObstacleClusterSize
         if constexpr (Zone::kCertified) {
-          const S m = ok_hi ? zone.broad_margin(set.shape(j).bound) : S(0);
+          const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
           if (m > S(0)) {  // same test as may_touch
             noncand_lb = std::fmin(noncand_lb, m);
             continue;

@@ -57,6 +57,7 @@ struct ObstacleShape {
   std::uint32_t count{0};        // polytope: vertex count
   int input_index{-1};
   BoundingSphere<S> bound{};     // inflated bounding sphere (contains the inflated shape)
+  S bound_scale{0};              // |bound.c|_inf (the broad test's rounding scale, shape part)
 };
 
 template <class S>
@@ -196,6 +197,8 @@ class ObstacleSet {
           !is_finite(s.inflate) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
         return Status::NonFinite;
       if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
+      if (!(s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>()))  // NaN too
+        return Status::InternalMismatch;
       if (!in_coordinate_domain(s.a) || !in_coordinate_domain(s.b) || !in_coordinate_domain(s.c) ||
           s.radius > radius_cap() || s.inflate > radius_cap())
         return Status::OutOfRange;
@@ -319,6 +322,7 @@ class ObstacleSet {
   Status commit(ObstacleShape<S>& s, int index) {
     const S slack = S(16) * eps<S>() * (S(1) + s.bound.c.template lpNorm<Eigen::Infinity>() + s.bound.r);
     s.bound.r += slack;
+    s.bound_scale = s.bound.c.template lpNorm<Eigen::Infinity>();
     s.input_index = index >= 0 ? index : next_ordinal_;
     const BoundingSphere<S> all = n_ == 0 ? s.bound : enclose(overall_, s.bound);
     const std::size_t g = n_ / kObstacleClusterSize;

@@ -95,6 +95,15 @@ inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone
   return m;
 }
 template <class S>
+inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone_scale,
+                               const BoundingSphere<S>& s, S c_inf) {
+  const S d = point_segment_distance(s.c, a, b);
+  const S scale = zone_scale + c_inf + s.r;
+  const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
+  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
+  return m;
+}
+template <class S>
 inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
                                      const BoundingSphere<S>& s) {
   return !(capsule_sphere_margin(a, b, rho, s) > S(0));  // overflow / NaN -> may touch
@@ -310,6 +319,9 @@ struct AnalyticZone {
   // Broad test with its certified margin (> 0: no contact, the distance exceeds it).
   S broad_margin(const BoundingSphere<S>& b) const {
     return search_detail::capsule_sphere_margin(z.o_a, z.o_b, rho, broad_scale, b);
+  }
+  S broad_margin(const ObstacleShape<S>& s) const {
+    return search_detail::capsule_sphere_margin(z.o_a, z.o_b, rho, broad_scale, s.bound, s.bound_scale);
   }
   bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls,
                 search_detail::PairCertificate<S>& cert) const {
