@@ -231,6 +231,14 @@ def check_reset(t):
     print(f"fault reset: FAULT ({fault.group(2) if fault else '-'}) at {fault.group(1) if fault else '-'} s, reset accepted at "
           f"{acc.group(1) if acc else '-'} s, robot runs again at {resumed[:1]} s")
 
+def precondition_missed(t):
+    """True if dzfw was not in RUN, or the robot emulator not running, when the fault started."""
+    first_run = re.search(r"t=([-0-9.]+) state WAIT_INPUTS -> RUN", t.text["fw"])
+    if first_run is None or float(first_run.group(1)) >= FAULT_AT:
+        return True
+    before = [e for e in robot_events(t.text["robot"]) if e[0] < FAULT_AT]
+    return not before or before[-1][1] != "run"
+
 def run_faults(batch=3):
     results, rows = [], [r for r in FAULTS if wanted(r[0])]
     reset = None
@@ -258,6 +266,20 @@ def run_faults(batch=3):
         results += ts
     if reset is not None:
         check_reset(reset)
+    # A row whose run missed its precondition (below: the robot running when the fault starts) is
+    # run once more, alone: a late host wake-up (> the 20 ms robot watchdog) can stop the robot
+    # before the fault, and a stopped robot has no stop edge to time. Every assertion below is
+    # then made on the second run; a second miss fails as before.
+    by_name = {r[0]: r for r in rows}
+    for k, (t, name, *rest) in enumerate(results):
+        if name in by_name and precondition_missed(t):
+            _, link, kind, bound, cause, code, reason = by_name[name]
+            f = [(kind, FAULT_AT, FAULT_FOR)]
+            print(f"fault {name}: precondition missed (robot not running at {FAULT_AT} s), run again")
+            again = Triple(f"fault-{name}-again", False, 5.0, robot_faults=f if link == "robot" else (),
+                           vision_faults=f if link == "vision" else ())
+            again.wait()
+            results[k] = (again, name, *rest)
     for t, name, link, bound, cause, code, reason in results:
         codes = code if isinstance(code, tuple) else (code,)
         fw, robot = t.text["fw"], t.text["robot"]
@@ -269,6 +291,10 @@ def run_faults(batch=3):
                      f"{name}: host overloaded? dzfw reached RUN only at "
                      f"{first_run.group(1) if first_run else 'never'} s, after the fault's start at {FAULT_AT} s "
                      f"(worst_wake_late_us={summary_value(fw, 'worst_wake_late_us')})"):
+            continue
+        if not check(not precondition_missed(t),
+                     f"{name}: host overloaded? the robot was not running when the fault started at "
+                     f"{FAULT_AT} s (worst_wake_late_us={summary_value(fw, 'worst_wake_late_us')}, {t.logs['fw']})"):
             continue
         ev = robot_events(robot)
         # Stop requests that begin inside the fault window (first one after the fault starts).
