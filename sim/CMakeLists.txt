@@ -38,9 +38,10 @@ target_link_libraries(dzfw PRIVATE dz_fwhost)
 target_compile_options(dzfw PRIVATE ${DZ_WARNINGS})
 # dz_fwsim: the emulators' models (sim/emu) and `dz fw-sim`'s closed loop (docs/firmware.md "fw-sim").
 add_library(dz_fwsim STATIC ${CMAKE_CURRENT_SOURCE_DIR}/emu/faults.cpp ${CMAKE_CURRENT_SOURCE_DIR}/emu/diag_monitor.cpp
-            ${CMAKE_CURRENT_SOURCE_DIR}/emu/robot_model.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/emu/robot_model.cpp ${CMAKE_CURRENT_SOURCE_DIR}/emu/referee_worker.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/emu/vision_model.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fwsim/fw_sim.cpp)
-target_link_libraries(dz_fwsim PUBLIC dz_sim dz_fwhost)
+find_package(Threads REQUIRED)
+target_link_libraries(dz_fwsim PUBLIC dz_sim dz_fwhost Threads::Threads)
 target_compile_options(dz_fwsim PRIVATE ${DZ_WARNINGS})
 target_sources(dz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp)
 target_link_libraries(dz PRIVATE dz_fwsim)

@@ -39,6 +39,19 @@ struct FwOutputs {
 
 namespace exec_detail {
 
+// Cycles an obeying robot may still follow an earlier, higher command (docs/firmware.md
+// "Monitors"): its reaction time T_r in whole cycles, one cycle for the command to reach it and
+// one for the velocity estimate (the mean over the last interval). The obey monitor holds a
+// command this long less the estimate's cycle. T_r <= (kMaxHoldCycles - 1) periods
+// (validate_config): at most 65.
+inline constexpr std::uint32_t kMaxTripCount = 1000000u;  // consecutive counters saturate here
+
+template <class S>
+inline std::uint32_t reaction_cycles(const FwConfig<S>& cfg) {
+  const S period = S(cfg.period_us) * S(1e-6);
+  return static_cast<std::uint32_t>(std::ceil(cfg.safety.braking.Tr / period)) + 2u;
+}
+
 template <class S>
 inline void count_cycle_time(FwCounters& c, Micros last, Micros budget) {
   if (last > c.cycle_worst_us) c.cycle_worst_us = last;
@@ -132,8 +145,7 @@ inline std::uint32_t poll_inputs(FwState<S>& fw, const FwConfig<S>& cfg, const C
                             : cfg.chain.qd_max[i] / cfg.safety.braking.Tb;
           oc.tol[i] = cfg.obey_tol[i];
         }
-        const S period = S(cfg.period_us) * S(1e-6);
-        oc.hold_cycles = static_cast<std::size_t>(std::ceil(cfg.safety.braking.Tr / period)) + 1;
+        oc.hold_cycles = reaction_cycles(cfg) - 1;
         oc.trip_cycles = cfg.obey_trip_cycles;
         oc.max_dt_us = cfg.robot_watchdog_us;
         obey = fw.obey.update(oc, fw.robot.q, fw.robot.qd_n, fw.robot.robot_time_us, fw.delta_sent);
@@ -175,6 +187,7 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
                                    bool have_estimate, S& delta_out) {
   std::uint32_t present = 0;
   delta_out = S(0);
+  fw.actual_zone_delta = S(-1);
   const std::size_t n = cfg.chain.n_joints;
   const JointVector<S, kMaxJoints> q = joints(fw.robot.q, n), qd = joints(fw.robot.qd_n, n);
   WireModel<S, kMaxJoints> wire;
@@ -221,7 +234,19 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
   // Zone at the ACTUAL velocity against the human inflated by the margin less the human travel
   // during one reaction time plus two periods (the lag of an obeying robot, docs/firmware.md).
   if (have_estimate) {
-    const JointVector<S, kMaxJoints> qa = joints(fw.obey.qd_est, n);
+    // The actual direction of motion at no more than the speed the last command allows, per
+    // joint: |qa_i| <= delta_sent |qd_n,i|. An obeying robot may still move at the speed of an
+    // earlier, higher command for its reaction time (a new vision frame can lower delta from 1 to
+    // 0.28 in one cycle); that speed was verified against the human of then, it brakes within
+    // T_r (inside every zone), and a speed above the envelope is the obey monitor's. Without the
+    // clamp the check tripped on such a robot (dz fw-sim --command-lag 0.008, test
+    // fwsim_command_lag). A robot whose speed obeys but whose direction does not keeps its zone.
+    JointVector<S, kMaxJoints> qa = joints(fw.obey.qd_est, n);
+    for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxJoints
+      const auto j = static_cast<Eigen::Index>(i);
+      const S cap = fw.delta_sent * std::fabs(fw.robot.qd_n[i]);
+      if (std::fabs(qa[j]) > cap) qa[j] = std::copysign(cap, qa[j]);
+    }
     const S lag = cfg.safety.braking.Tr + S(2) * cfg.safety.control_period;
     const S reduced = std::fmax(S(0), fw.margin - MarginConstants<S>::kArmSpeed * lag);
     bool clear = build_cover(fw.vision.shapes, fw.vision.n_shapes, reduced, fw.cover_actual) == Status::Ok;
@@ -231,10 +256,11 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
       const ClosedFormResult<S> ca = channel2_delta_pruned(cfg.chain, q, qa, wa, fw.cover_actual,
                                                            fw.params, fw.cover_pruned);
       clear = ca.status == Status::Ok && ca.delta >= S(1);
+      fw.actual_zone_delta = ca.status == Status::Ok ? ca.delta : S(0);
     }
     if (!clear) {
       ++fw.counters.actual_zone_violations;
-      ++fw.actual_zone_consecutive;
+      if (fw.actual_zone_consecutive < kMaxTripCount) ++fw.actual_zone_consecutive;  // saturates
     } else {
       fw.actual_zone_consecutive = 0;
     }

@@ -64,6 +64,7 @@ struct FwState {
   CrcRateMonitor vision_crc{};
   ObeyMonitor<S> obey{};
   std::uint32_t actual_zone_consecutive{0};
+  S actual_zone_delta{-1};  // the last actual-zone check's closed-form delta (< 1: collides), -1: none
   CauseTracker causes{};
   std::uint32_t last_present{0};
   // Computation.

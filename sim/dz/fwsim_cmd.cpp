@@ -19,6 +19,7 @@ namespace dz::cli {
 
 const char* fwsim_usage() {
   return "usage: dz fw-sim [--out DIR] [--config FILE] [--seconds S] [--latency S] [--lead-in S]\n"
+         "                 [--command-lag S]   (SpeedCommands reach the robot S later; default 0)\n"
          "                 [--bvh FILE] [--fault KIND --fault-at S --fault-for S]...\n"
          "  the firmware (dzfw's cycle) with the robot and vision emulators in one process, in\n"
          "  virtual time (deterministic). Output in DIR (default ./dz-fw-sim-out): fw-sim.cycles.csv,\n"
@@ -71,7 +72,7 @@ std::FILE* open_out(const std::filesystem::path& p) {
 
 int run_fwsim(const std::vector<std::string>& argv) {
   const Args a = parse_args(
-      argv, {"out", "config", "seconds", "latency", "lead-in", "bvh", "fault", "fault-at", "fault-for"}, {"help"});
+      argv, {"out", "config", "seconds", "latency", "lead-in", "command-lag", "bvh", "fault", "fault-at", "fault-for"}, {"help"});
   if (a.has("help")) {
     std::fputs(fwsim_usage(), stdout);
     return kExitOk;
@@ -84,6 +85,7 @@ int run_fwsim(const std::vector<std::string>& argv) {
   o.seconds = emu::number_option(a, "seconds", 28.0, 0.002, 3600);
   o.latency = emu::number_option(a, "latency", 0.02, 0, 0.2);
   o.lead_in = emu::number_option(a, "lead-in", 0.4, 0, 10);
+  o.command_lag = emu::number_option(a, "command-lag", 0, 0, 0.1);
   o.bvh = a.get("bvh", std::string(DZ_MOCAP_DIR) + "/cmu_131_01_start_walk_stop.bvh");
   fault_plans(a, o);
   const std::filesystem::path dir = a.get("out", "dz-fw-sim-out");

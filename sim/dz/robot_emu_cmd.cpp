@@ -2,7 +2,8 @@
 // "Emulators"): RobotState out every 2 ms, SpeedCommand in, the Comau Smart SiX of `dz demo`
 // following the bridge cycle through sim/plant's scaled-time controller at the delta received.
 // It keeps the ground truth (its own q, the scripted human at the same scenario time) and runs
-// the referee (sim/referee) inline; every change of the received command is logged with its time.
+// the referee (sim/referee) in a low-priority worker thread off the real-time loop
+// (sim/emu/referee_worker.hpp); every change of the received command is logged with its time.
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "sim/dz/commands.hpp"
 #include "sim/emu/emu_common.hpp"
 #include "sim/emu/link_io.hpp"
+#include "sim/emu/referee_worker.hpp"
 #include "sim/emu/robot_model.hpp"
 
 namespace dz::cli {
@@ -69,6 +71,8 @@ int run_robot_emu(const std::vector<std::string>& argv) {
   const sim::DemoScenario d = emu::load_scenario(c);
   const std::uint64_t start = emu::mono_us();
   emu::RobotEmu robot(d, c.faults, c.cell, start, link, stdout, reset);
+  emu::RefereeWorker referee(robot.referee(), trace);
+  robot.set_referee_worker(&referee);
   emu::install_stop_handlers();
   std::printf("robot-emu: start link=%s epoch_us=%llu faults=%zu\n", a.get("link", "").c_str(),
               static_cast<unsigned long long>(c.epoch_us), c.faults.windows.size());
@@ -86,17 +90,19 @@ int run_robot_emu(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "robot-emu: a joint is not representable on the wire\n");
       return kExitFailure;
     }
-    if (trace) emu::write_trace_row(trace, row);
     emu::wait_next_period(deadline, 2000);
   }
+  referee.finish();  // judges what is still queued (the trace rows are the worker's)
   if (trace) std::fclose(trace);
+  const emu::RefereeTally& tally = referee.tally();
   std::printf("robot-emu: summary steps=%llu commands=%llu violations=%llu contacts=%llu "
-              "min_separation=%.4f tau=%.3f sent=%llu altered=%llu\n",
+              "min_separation=%.4f tau=%.3f sent=%llu altered=%llu judged=%llu referee_max_backlog=%zu\n",
               static_cast<unsigned long long>(robot.steps()), static_cast<unsigned long long>(robot.commands()),
-              static_cast<unsigned long long>(robot.violations()),
-              static_cast<unsigned long long>(robot.contacts()), robot.min_separation(),
+              static_cast<unsigned long long>(tally.violations),
+              static_cast<unsigned long long>(tally.contacts), tally.min_separation,
               robot.plant_state().tau, static_cast<unsigned long long>(robot.sender().sent()),
-              static_cast<unsigned long long>(robot.sender().altered()));
+              static_cast<unsigned long long>(robot.sender().altered()),
+              static_cast<unsigned long long>(tally.judged), referee.max_backlog());
   std::printf("robot-emu: summary %s reset_requests=%d\n", robot.diag().summary().c_str(), robot.reset_attempts());
   return kExitOk;
 }

@@ -1,14 +1,16 @@
 // dzfw-replay: firmware replays on the host (docs/firmware-replay.md). Host only.
 //   generate --scene ci|full --out FILE.dzfr   record the closed in-process loop of the firmware
 //                                              tests (tests/firmware/fw_harness.hpp), deterministic
-//   run FILE.dzfr --out OUT.dzfo               replay through the host float build; every cycle's
-//                                              outputs must equal the recorded ones bit for bit
+//   run FILE.dzfr --out OUT.dzfo [--trace CSV]  replay through the host float build; every cycle's
+//                                              outputs must equal the recorded ones bit for bit;
+//                                              --trace: one CSV row of monitor internals per cycle
 //   compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]
 //                                              outputs of another replay (the target image
 //                                              dz_fw_replay) against the recording, bit for bit,
 //                                              and the instructions per step() against N
 // exit: 0 ok, 1 parity mismatch or budget exceeded, 2 usage or file error.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -25,7 +27,7 @@ using H = fw::test::Harness<float>;
 
 const char* kUsage =
     "usage: dzfw-replay generate --scene ci|full --out FILE.dzfr\n"
-    "       dzfw-replay run FILE.dzfr --out OUT.dzfo\n"
+    "       dzfw-replay run FILE.dzfr --out OUT.dzfo [--trace CSV]\n"
     "       dzfw-replay compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]\n"
     "  scenes: ci   boot, clean run, a human walking into the zone, vision blind, a cycle\n"
     "               overrun with refused and accepted resets (about 2 100 cycles)\n"
@@ -189,10 +191,29 @@ void print_mismatch(const replay::CycleOutputs& got, const replay::CycleOutputs&
                bits(want.margin), got.diag_code, want.diag_code);
 }
 
+// The actual-zone check's slack for --trace: the largest factor f <= 2 such that the zone at
+// f * qd_est is clear against this cycle's reduced cover (1: the check's limit; < 1: it
+// collided), from the closed form at 2 qd_est. -1: no check this cycle or the closed form failed.
+double actual_zone_factor(const fw::FwConfig<float>& cfg, const fw::FwState<float>& s) {
+  if (!(s.actual_zone_delta >= 0.0f)) return -1;
+  const std::size_t n = cfg.chain.n_joints;
+  JointVector<float, kMaxJoints> q = JointVector<float, kMaxJoints>::Zero(), qa = q;
+  for (std::size_t i = 0; i < n; ++i) {
+    q[static_cast<Eigen::Index>(i)] = s.robot.q[i];
+    qa[static_cast<Eigen::Index>(i)] = 2.0f * s.obey.qd_est[i];
+  }
+  WireModel<float, kMaxJoints> wa;
+  static fw::SphereCover<float> scratch;
+  if (wire_model(cfg.chain, q, qa, wa) != Status::Ok) return -1;
+  const ClosedFormResult<float> r = fw::channel2_delta_pruned(cfg.chain, q, qa, wa, s.cover_actual, s.params, scratch);
+  return r.status == Status::Ok ? 2.0 * double(r.delta) : -1;
+}
+
 int cmd_run(const std::vector<std::string>& a) {
-  std::string in, out;
+  std::string in, out, trace_path;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
+    else if (a[i] == "--trace" && i + 1 < a.size()) trace_path = a[++i];
     else if (in.empty() && a[i].rfind("--", 0) != 0) in = a[i];
     else return usage(("unknown or incomplete option '" + a[i] + "'").c_str());
   }
@@ -209,6 +230,16 @@ int cmd_run(const std::vector<std::string>& a) {
   bool wrote = std::fwrite(h, 1, sizeof h, f) == sizeof h;
   std::vector<std::uint8_t> buf(512);
   std::uint32_t mismatches = 0;
+  std::FILE* tr = trace_path.empty() ? nullptr : std::fopen(trace_path.c_str(), "w");
+  if (!trace_path.empty() && tr == nullptr) {
+    std::fprintf(stderr, "dzfw-replay: cannot create '%s'\n", trace_path.c_str());
+    std::fclose(f);
+    return 2;
+  }
+  if (tr != nullptr)
+    std::fputs("cycle,now_us,state,causes,delta_sent,delta_verified,delta1,c2_verdict,margin,"
+               "actual_zone_delta,actual_zone_consecutive,obey_estimate,qd_est_max,robot_ts_us,"
+               "robot_rx_us,vision_rx_us,vision_seq,applied_delta,actual_zone_factor\n", tr);
   for (std::uint32_t k = 0; k < r.file.count; ++k) {
     const std::vector<std::uint8_t>& rec = r.file.records[k + 1];
     replay::Reader rd(rec.data(), rec.size());
@@ -221,6 +252,20 @@ int cmd_run(const std::vector<std::string>& a) {
     }
     const fw::FwOutputs<float> o = fw::step(state, r.cfg, inputs, now, last);
     const replay::CycleOutputs got = replay::outputs_of(k, o, state);
+    if (tr != nullptr) {
+      float qd_max = 0.0f;
+      for (std::size_t i = 0; i < r.cfg.chain.n_joints; ++i)
+        qd_max = std::max(qd_max, std::fabs(state.obey.qd_est[i]));
+      std::fprintf(tr, "%u,%llu,%u,0x%x,%.6f,%.6f,%.6f,%u,%.6f,%.6f,%u,%d,%.6f,%llu,%llu,%llu,%u,%.6f,%.4f\n", k,
+                   static_cast<unsigned long long>(now), static_cast<unsigned>(o.state), o.causes,
+                   double(state.delta_sent), double(state.delta_verified), double(state.delta1),
+                   static_cast<unsigned>(state.c2.verdict), double(state.margin), double(state.actual_zone_delta),
+                   state.actual_zone_consecutive, state.obey.have_estimate ? 1 : 0, double(qd_max),
+                   static_cast<unsigned long long>(state.robot.robot_time_us),
+                   static_cast<unsigned long long>(state.robot_rx_us),
+                   static_cast<unsigned long long>(state.vision_rx_us), state.vision.seq,
+                   double(state.robot.delta_applied), actual_zone_factor(r.cfg, state));
+    }
     if (!replay::parity_equal(got, want)) {
       if (mismatches < 10) print_mismatch(got, want);
       ++mismatches;
@@ -231,6 +276,7 @@ int cmd_run(const std::vector<std::string>& a) {
     wrote = wrote && enc && std::fwrite(buf.data(), 1, n, f) == n;
   }
   wrote = std::fclose(f) == 0 && wrote;
+  if (tr != nullptr && std::fclose(tr) != 0) wrote = false;
   if (!wrote) { std::fprintf(stderr, "dzfw-replay: cannot write '%s'\n", out.c_str()); return 2; }
   std::printf("dzfw-replay: host float replay of %s: %u cycles, %u mismatches against the recording\n",
               in.c_str(), r.file.count, mismatches);

@@ -5,6 +5,9 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <deque>
+#include <vector>
 
 #include "hal/api/datagram.hpp"
 #include "hal/api/status.hpp"
@@ -37,6 +40,36 @@ class DatagramPduPort final : public PduPort {
 
  private:
   hal::DatagramTransport& t_;
+};
+
+// A port whose received PDUs are handed on only `lag_us` after they were first seen (the
+// transport and scheduling delay of a real link: `dz fw-sim --command-lag`). lag 0: pass through.
+class LaggedPduPort final : public PduPort {
+ public:
+  LaggedPduPort(PduPort& inner, std::uint64_t lag_us) : inner_(inner), lag_us_(lag_us) {}
+  hal::Status send(const std::uint8_t* pdu, std::size_t n) override { return inner_.send(pdu, n); }
+  bool receive(std::uint8_t* buf, std::size_t cap, std::size_t& n, std::uint64_t now_us) override {
+    n = 0;
+    if (lag_us_ == 0) return inner_.receive(buf, cap, n, now_us);
+    std::uint8_t tmp[1024];
+    std::size_t m = 0;
+    for (int i = 0; i < 64 && inner_.receive(tmp, sizeof tmp, m, now_us); ++i)  // bound: 64 per call
+      q_.push_back(Held{now_us, std::vector<std::uint8_t>(tmp, tmp + m)});
+    if (q_.empty() || now_us - q_.front().seen_us < lag_us_ || q_.front().pdu.size() > cap) return false;
+    n = q_.front().pdu.size();
+    std::memcpy(buf, q_.front().pdu.data(), n);
+    q_.pop_front();
+    return true;
+  }
+
+ private:
+  struct Held {
+    std::uint64_t seen_us;
+    std::vector<std::uint8_t> pdu;
+  };
+  PduPort& inner_;
+  std::uint64_t lag_us_;
+  std::deque<Held> q_;
 };
 
 }  // namespace dz::emu

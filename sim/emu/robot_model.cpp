@@ -5,6 +5,7 @@
 #include "firmware/protocol/quantize.hpp"
 #include "firmware/protocol/reset_request.hpp"
 #include "firmware/state/reset_token.hpp"
+#include "sim/emu/referee_worker.hpp"
 
 namespace dz::emu {
 namespace {
@@ -30,6 +31,17 @@ bc::LinkConfig command_link(unsigned cell) {
 constexpr std::uint64_t kCommandTimeoutUs = 20000;  // the controller's own link watchdog
 constexpr std::uint64_t kPeriodUs = 2000;
 }  // namespace
+
+void judge(const sim::Referee& referee, RefereeSample& s, RefereeTally& tally) {
+  const sim::RefereeVerdict v = referee.check(s.t < 0 ? 0 : s.t, s.q, s.qd_n, s.s);
+  ++tally.judged;
+  if (v.violation) ++tally.violations;
+  if (v.contact) ++tally.contacts;
+  tally.min_separation = std::fmin(tally.min_separation, v.separation);
+  s.row.separation = v.separation;
+  s.row.delta_ref = v.delta_ref;
+  s.row.violation = v.violation;
+}
 
 void write_trace_header(std::FILE* f) {
   std::fputs("t,rx,delta,stop,category,state,code,s,separation,delta_ref,violation,tau\n", f);
@@ -141,17 +153,23 @@ bool RobotEmu::period(double t, std::uint64_t now, std::uint64_t due, RobotTrace
   });
   sender_.pump(now);
   // Referee on the ground truth (scenario time t, the human's true position then), after the
-  // RobotState has left: with the human near, the exact check takes longer than a period on a
-  // loaded host, and before the send it made the PDU late enough to trip dzfw's robot watchdog
-  // (the link stops at ~5.85 s of the system tests).
-  const sim::RefereeVerdict v = referee_.check(t < 0 ? 0 : t, st.q, st.qd_n, freeze ? 0.0 : st.s);
+  // RobotState has left, and in the worker when there is one (referee_worker.hpp: inline, its
+  // sharp stage made the PDU late enough to trip dzfw's robot watchdog).
   ++steps_;
-  if (v.violation) ++violations_;
-  if (v.contact) ++contacts_;
-  min_sep_ = std::fmin(min_sep_, v.separation);
-  row = RobotTraceRow{t, cmd_fresh, double(cmd_.delta) / proto::kDeltaOne, cmd_.stop_request, cmd_.stop_category,
-                      static_cast<unsigned>(cmd_.safety_state), cmd_.diagnostic_code, st.s, v.separation,
-                      v.delta_ref, v.violation, st.tau};
+  RefereeSample smp;
+  smp.t = t;
+  smp.q = st.q;
+  smp.qd_n = st.qd_n;
+  smp.s = freeze ? 0.0 : st.s;
+  smp.row = RobotTraceRow{t, cmd_fresh, double(cmd_.delta) / proto::kDeltaOne, cmd_.stop_request, cmd_.stop_category,
+                          static_cast<unsigned>(cmd_.safety_state), cmd_.diagnostic_code, st.s, 0.0, 0.0, false,
+                          st.tau};
+  if (worker_ != nullptr) {
+    worker_->push(smp);
+  } else {
+    judge(referee_, smp, tally_);
+  }
+  row = smp.row;
   return true;
 }
 

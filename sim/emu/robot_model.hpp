@@ -44,6 +44,25 @@ struct ResetPlan {
 };
 inline constexpr int kMaxResetAttempts = 3;
 
+// One period's ground truth for the referee: the robot at t (q, qd_n, applied scaling s; s = 0
+// while frozen) and the trace row without its referee fields.
+struct RefereeSample {
+  double t{0};
+  sim::JointVec q = sim::JointVec::Zero();
+  sim::JointVec qd_n = sim::JointVec::Zero();
+  double s{0};
+  RobotTraceRow row{};
+};
+struct RefereeTally {
+  std::uint64_t judged{0}, violations{0}, contacts{0};
+  double min_separation{1e9};
+};
+// The referee's verdict on a sample (scenario time clamped at 0): fills the row's separation,
+// delta_ref and violation and counts into `tally`.
+void judge(const sim::Referee& referee, RefereeSample& s, RefereeTally& tally);
+
+class RefereeWorker;
+
 class RobotEmu {
  public:
   // `d`, `faults` and `link` must outlive the emulator; `start_us`: the emulator's clock at its
@@ -54,13 +73,19 @@ class RobotEmu {
   // One period at scenario time t and emulator clock now_us: commands in, the plant advanced to
   // `due_steps` steps since the start (at most 50 per call: a late wake-up catches up), the
   // referee, the RobotState out. False if a joint is not representable on the wire.
+  // With a referee worker set (dz robot-emu), the referee runs there and `row` carries no referee
+  // fields; without one (dz fw-sim, virtual time) it runs inline and fills them.
   bool period(double t, std::uint64_t now_us, std::uint64_t due_steps, RobotTraceRow& row);
+  void set_referee_worker(RefereeWorker* w) { worker_ = w; }
+  const sim::Referee& referee() const { return referee_; }
   const sim::PlantState& plant_state() const { return plant_.state(); }
   std::uint64_t steps() const { return steps_; }
   std::uint64_t commands() const { return cmds_; }
-  std::uint64_t violations() const { return violations_; }
-  std::uint64_t contacts() const { return contacts_; }
-  double min_separation() const { return min_sep_; }
+  // The inline referee's tally (no worker).
+  const RefereeTally& tally() const { return tally_; }
+  std::uint64_t violations() const { return tally_.violations; }
+  std::uint64_t contacts() const { return tally_.contacts; }
+  double min_separation() const { return tally_.min_separation; }
   const FaultySender& sender() const { return sender_; }
   const DiagMonitor& diag() const { return diag_; }
   int reset_attempts() const { return reset_attempts_; }
@@ -84,9 +109,11 @@ class RobotEmu {
   int reset_attempts_{0};
   std::uint32_t reset_nonce_sent_{0};
   proto::SpeedCommandPdu cmd_{};  // last accepted; none yet: stop
-  std::uint64_t model_steps_{0}, cmd_rx_us_{0}, steps_{0}, violations_{0}, contacts_{0}, cmds_{0};
+  std::uint64_t model_steps_{0}, cmd_rx_us_{0}, steps_{0}, cmds_{0};
   bool have_cmd_{false}, last_stop_{true}, was_frozen_{false};
-  double min_sep_{1e9}, frozen_q_t_{0};
+  double frozen_q_t_{0};
+  RefereeTally tally_;
+  RefereeWorker* worker_{nullptr};
   std::uint32_t last_echo_{0};
   proto::RobotStatePdu frozen_{};
 };

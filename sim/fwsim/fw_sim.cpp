@@ -78,7 +78,8 @@ FwSimSummary run_fw_sim(const FwSimOptions& o, const FwSimOutputs& out) {
   const auto vision_wire = std::make_unique<VisionWire>();
   emu::DatagramPduPort fw_robot(robot_wire->a()), emu_robot(robot_wire->b());
   emu::DatagramPduPort fw_vision(vision_wire->a()), emu_vision(vision_wire->b());
-  emu::RobotEmu robot(d, o.robot_faults, o.cell, kStartUs, emu_robot, out.robot_log);
+  emu::LaggedPduPort emu_robot_lagged(emu_robot, static_cast<std::uint64_t>(std::llround(o.command_lag * 1e6)));
+  emu::RobotEmu robot(d, o.robot_faults, o.cell, kStartUs, emu_robot_lagged, out.robot_log);
   emu::VisionEmu vision(d, o.vision_faults, o.cell, kStartUs, o.latency, emu_vision);
   const std::uint16_t session = static_cast<std::uint16_t>((kStartUs ^ (kStartUs >> 16)) % 0xFFFE + 1);
   fwhost::FwLinks links(o.cfg, fwhost::FwLinkOptions{o.cell, 1000, 20000, session, out.fw_log});

@@ -23,6 +23,7 @@ struct FwSimOptions {
   double seconds{28.0};     // scenario time simulated (from t = 0)
   double lead_in{0.4};      // s the three parties run before scenario time 0 (as the system test)
   double latency{0.02};     // s, perception capture -> delivery
+  double command_lag{0};    // s, SpeedCommand -> robot emulator (0: the next period)
   unsigned cell{1};
   emu::FaultPlan robot_faults, vision_faults;
 };

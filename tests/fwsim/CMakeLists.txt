@@ -7,4 +7,9 @@ add_test(NAME fwsim_determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fwsim_determinism.sh $<TARGET_FILE:dz>
                  ${PROJECT_SOURCE_DIR}/tests/system/host.cfg)
 dz_set_test(fwsim_determinism TIMEOUT 120)
+# Six 7 s runs with the robot reacting 2-10 ms late (~6 s CPU Release).
+add_test(NAME fwsim_command_lag
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fwsim_command_lag.sh $<TARGET_FILE:dz>
+                 ${PROJECT_SOURCE_DIR}/tests/system/host.cfg)
+dz_set_test(fwsim_command_lag TIMEOUT 120)
 endif()

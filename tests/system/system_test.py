@@ -4,6 +4,7 @@ dz vision-emu as three processes on 127.0.0.1 with ports picked free.
 
   system_test.py DZFW DZ CONFIG [--only clean|faults] [--clean-seconds S] [--keep DIR]
                  [--fault-names NAME,NAME...]   (only these rows of FAULTS, and "reset")
+                 [--record]                     (dzfw records every run: KEEP/NAME.replay)
 
 1. Clean closed loop, once over UDP and once over CAN over UDP (cannelloni) for the robot link,
    concurrently, S seconds of scenario time (default 28: the human walks in, reaches, leaves): zero referee violations, zero cycle
@@ -22,6 +23,7 @@ ONLY = opt("--only", "all")
 CLEAN_S = float(opt("--clean-seconds", "28"))
 KEEP = opt("--keep", None)
 FAULT_NAMES = opt("--fault-names", None)
+RECORD = "--record" in args  # dzfw records each run's cycles (OUT/NAME.replay, docs/firmware-replay.md)
 OUT = KEEP or tempfile.mkdtemp(prefix="dz-system-")
 os.makedirs(OUT, exist_ok=True)
 failures = []
@@ -40,7 +42,7 @@ def free_udp_ports(n):
 class Triple:
     """dzfw + robot-emu + vision-emu, all bounded by --max-seconds and a hard kill."""
     def __init__(self, name, can, seconds, robot_faults=(), vision_faults=(), robot_args=()):
-        self.name, self.seconds = name, seconds
+        self.name, self.seconds, self.ok = name, seconds, True
         p_fw_robot, p_emu_robot, p_fw_vision = free_udp_ports(3)
         kind = "cannelloni" if can else "udp"
         epoch = int(time.clock_gettime(time.CLOCK_MONOTONIC) * 1e6) + 400000
@@ -55,7 +57,8 @@ class Triple:
             "fw": [DZFW, "--robot", f"{kind}:127.0.0.1:{p_fw_robot}>127.0.0.1:{p_emu_robot}",
                    "--vision", f"udp:127.0.0.1:{p_fw_vision}", "--config", CFG,
                    "--max-seconds", str(seconds + 0.4), "--epoch-us", str(epoch),
-                   "--robot-delay-us", "20000", "--vision-delay-us", "40000"],
+                   "--robot-delay-us", "20000", "--vision-delay-us", "40000"]
+                  + (["--record", os.path.join(OUT, f"{name}.replay")] if RECORD else []),
             "robot": [DZ, "robot-emu", "--link", f"{kind}:127.0.0.1:{p_emu_robot}>127.0.0.1:{p_fw_robot}",
                       "--epoch-us", str(epoch), "--max-seconds", str(seconds + 0.4),
                       "--trace", self.trace] + faults(robot_faults) + list(robot_args),
@@ -76,6 +79,7 @@ class Triple:
                 rc = "killed (did not stop by itself)"
             if rc != 0:
                 failures.append(f"{self.name}: {k} exit {rc} (log {self.logs[k]})")
+                self.ok = False
         self.text = {k: open(v).read() for k, v in self.logs.items()}
 
     def kill(self):
@@ -190,6 +194,9 @@ def profile_against_reference(triples):
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import profile_compare
     for t in triples:
+        if not t.ok:  # its failure is recorded; a killed emulator leaves a truncated trace
+            print(f"{t.name}: profile: not compared (a process of the run failed)")
+            continue
         r = profile_compare.check_run(DZ, CFG, CLEAN_S, t.trace, t.text["fw"], os.path.join(OUT, f"{t.name}.fw-sim"))
         print(f"{t.name}: {profile_compare.text(r)}")
         check(r["ok"], f"{t.name}: delta profile differs from dz fw-sim: {profile_compare.text(r)}")
