@@ -10,6 +10,10 @@ file(GLOB DZ_SIM_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bas
      ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.cpp)
 add_library(dz_sim STATIC ${DZ_SIM_LIB_SOURCES} ${DZ_SIM_LOOP_SOURCES} ${DZ_SIM_STUDY_SOURCES})
 target_include_directories(dz_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# Unity batches (CMake UNITY_BUILD): the sim sources instantiate the same core templates, so
+# compiling them six at a time cut dz_sim's compile time 209 s -> 124 s (host-asan, CPU seconds
+# summed over its objects). Sources with their own compile definitions stay apart (CMake rule).
+set_target_properties(dz_sim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_link_libraries(dz_sim PUBLIC dz_safety nlohmann_json::nlohmann_json PkgConfig::CCD)
 # FCL (Debian libfcl-dev) for `dz sim table2` only.
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
@@ -17,6 +21,7 @@ target_link_libraries(dz_sim PRIVATE PkgConfig::FCL)
 target_compile_options(dz_sim PRIVATE ${DZ_WARNINGS})
 file(GLOB DZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dz/*.cpp)
 add_executable(dz ${DZ_CLI_SOURCES})
+set_target_properties(dz PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_link_libraries(dz PRIVATE dz_sim)
 target_compile_options(dz PRIVATE ${DZ_WARNINGS})
 # `dz demo` finds its default mocap clip and plot scripts in the source tree.
@@ -42,6 +47,7 @@ add_library(dz_fwsim STATIC ${CMAKE_CURRENT_SOURCE_DIR}/emu/faults.cpp ${CMAKE_C
             ${CMAKE_CURRENT_SOURCE_DIR}/emu/vision_model.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fwsim/fw_sim.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(dz_fwsim PUBLIC dz_sim dz_fwhost Threads::Threads)
+set_target_properties(dz_fwsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_compile_options(dz_fwsim PRIVATE ${DZ_WARNINGS})
 target_sources(dz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/emu/emu_common.cpp)
 target_link_libraries(dz PRIVATE dz_fwsim)

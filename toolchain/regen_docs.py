@@ -274,7 +274,7 @@ def closed_form_accuracy(ctx):
 def safety_property(ctx):
     tot = {}
     for shard in range(4):
-        out = sh([ctx.bin(f"test_safety_property_shard{shard}")])
+        out = sh([ctx.bin("test_safety_property_shard")], env={"DZ_SHARD": str(shard)})
         for sc, n, con, zero, one, err, chk, vio, worst in re.findall(
                 r"(double|float): scenarios (\d+) \(constrained (\d+), delta=0 (\d+), delta=1 (\d+), errors (\d+)\), "
                 r"checks (\d+), violations (\d+), worst margin (\S+) m", out):
@@ -291,7 +291,7 @@ def safety_property(ctx):
                      r"(\d+) decreased \(closed form\)", sh([ctx.bin("test_safety_property_monotone")]))
     pct = lambda a, b: f"{100.0 * a / b:.0f} %"
     lines = [stamp("toolchain/regen-docs.sh safety-property") + " It runs `build/host-release/tests/search/"
-             "test_safety_property_shard{0,1,2,3}` and `test_safety_property_monotone`.", "",
+             "test_safety_property_shard` with DZ_SHARD=0,1,2,3 and `test_safety_property_monotone`.", "",
              "| scalar | scenarios | constrained / δ = 0 / δ = 1 | errors | checks | violations | smallest margin, search and closed form (m; the check allows −1e-9) |",
              "|---|---|---|---|---|---|---|"]
     for sc in ("double", "float"):

@@ -6,19 +6,19 @@
 namespace dz::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiBridge = 3.14159265358979323846;
 }
 
 // length = 2 (h - r) + (w - 2 r) + pi r  =>  h = (length - w + 4 r - pi r) / 2
 double BridgeGeometry::height() const {
-  return 0.5 * (length() - y_span + 4 * corner - kPi * corner);
+  return 0.5 * (length() - y_span + 4 * corner - kPiBridge * corner);
 }
 
 CartesianPath bridge_curve(const BridgeGeometry& g) {
   const double h = g.height(), r = g.corner, w = g.y_span;
   if (!(r > 0) || !(h > r) || !(w > 2 * r))
     throw std::invalid_argument("bridge path: corner radius too large for its span or height");
-  const double leg = h - r, arc = 0.5 * kPi * r, top = w - 2 * r;
+  const double leg = h - r, arc = 0.5 * kPiBridge * r, top = w - 2 * r;
   const double y0 = -0.5 * w, z0 = g.z_low, x = g.x;
   CartesianPath p;
   p.length = 2 * leg + 2 * arc + top;

@@ -41,7 +41,7 @@ struct Part1Opts {
 
 const char* kNames[4] = {"p", "pa", "Z", "C"};
 
-std::vector<std::string> columns() {
+std::vector<std::string> part1_columns() {
   std::vector<std::string> c = {"n_obstacles", "duration", "tcp_distance", "min_clearance"};
   for (const char* m : kNames) {
     for (const char* k : {"T_", "violations_", "max_excess_", "min_delta_", "timeout_"})
@@ -235,7 +235,7 @@ Study make_part1(const Json& config) {
   Study s;
   s.name = "part1";
   s.config = c.finish();
-  s.tables = {TableSpec{"runs", columns()}};
+  s.tables = {TableSpec{"runs", part1_columns()}};
   s.run = [o](long, RunRng& rng) { return run_part1(o, rng); };
   s.finalize = finalize_part1;
   return s;

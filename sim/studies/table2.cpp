@@ -45,7 +45,7 @@ struct Table2Opts {
   double Tb{0.2823};
 };
 
-std::vector<std::string> columns() {
+std::vector<std::string> table2_columns() {
   std::vector<std::string> c = {"link", "n_obstacle_vertices", "n_hull_vertices", "n_mesh_triangles"};
   for (const char* m : kMethodNames) {
     c.push_back(std::string("collides_") + m);
@@ -234,7 +234,7 @@ Study make_table2(const Json& config) {
   Study s;
   s.name = "table2";
   s.config = c.finish();
-  s.tables = {TableSpec{"queries", columns()}};
+  s.tables = {TableSpec{"queries", table2_columns()}};
   s.run = [o](long, RunRng& rng) { return run_table2(o, rng); };
   s.finalize = finalize_table2;
   return s;

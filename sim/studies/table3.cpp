@@ -23,7 +23,7 @@ struct Table3Opts {
   bool meshes{true};
 };
 
-std::vector<std::string> columns() {
+std::vector<std::string> table3_columns() {
   std::vector<std::string> c;
   for (int i = 1; i <= kComauLinks; ++i)
     for (const char* k : {"ve", "va", "vb", "vc"}) c.push_back(std::string(k) + std::to_string(i));
@@ -123,7 +123,7 @@ Study make_table3(const Json& config) {
   Study s;
   s.name = "table3";
   s.config = c.finish();
-  s.tables = {TableSpec{"volumes", columns()}};
+  s.tables = {TableSpec{"volumes", table3_columns()}};
   s.run = [o](long, RunRng& rng) { return run_table3(o, rng); };
   s.finalize = finalize_table3;
   return s;

@@ -5,11 +5,17 @@ dz_add_test(test_closed_form test_closed_form.cpp TIMEOUT 45)  # 4.9 s Release, 
 dz_add_test(test_delta_search test_delta_search.cpp)
 dz_add_test(test_delta_search_methods test_delta_search_methods.cpp)
 dz_add_test(test_delta_search_wcet test_delta_search_wcet.cpp)
+# One binary, four tests: test_safety_property_shard0..3 run it with DZ_SHARD=k.
+add_executable(test_safety_property_shard test_safety_property_shard.cpp)
+target_link_libraries(test_safety_property_shard PRIVATE dz_safety GTest::gtest GTest::gtest_main)
+target_compile_options(test_safety_property_shard PRIVATE ${DZ_WARNINGS})
 foreach(shard 0 1 2 3)
   # 9.4-10.5 s Release, 28-62 s ASan
-  dz_add_test(test_safety_property_shard${shard} test_safety_property_shard.cpp LABELS property
-              TIMEOUT 60)
-  target_compile_definitions(test_safety_property_shard${shard} PRIVATE DZ_SHARD=${shard})
+  add_test(NAME test_safety_property_shard${shard}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/core/ctest_gtest.sh $<TARGET_FILE:test_safety_property_shard>)
+  set_tests_properties(test_safety_property_shard${shard} PROPERTIES SKIP_RETURN_CODE ${DZ_TEST_SKIP_CODE}
+                       ENVIRONMENT "DZ_SHARD=${shard}")
+  dz_set_test(test_safety_property_shard${shard} TIMEOUT 60 LABELS property)
 endforeach()
 dz_add_test(test_closed_form_vs_search test_closed_form_vs_search.cpp LABELS crosscheck
             TIMEOUT 60)  # 9.0 s Release, 39 s ASan
