@@ -39,12 +39,13 @@ struct FwOutputs {
 
 namespace exec_detail {
 
+inline constexpr std::uint32_t kMaxTripCount = 1000000u;  // consecutive counters saturate here
+
 // Cycles an obeying robot may still follow an earlier, higher command (docs/firmware.md
 // "Monitors"): its reaction time T_r in whole cycles, one cycle for the command to reach it and
 // one for the velocity estimate (the mean over the last interval). The obey monitor holds a
-// command this long less the estimate's cycle. T_r <= (kMaxHoldCycles - 1) periods
-// (validate_config): at most 65.
-inline constexpr std::uint32_t kMaxTripCount = 1000000u;  // consecutive counters saturate here
+// command this long less the estimate's cycle (validate_config bounds T_r to
+// kMaxHoldCycles - 1 periods; ObeyMonitor clamps its hold to kMaxHoldCycles).
 
 template <class S>
 inline std::uint32_t reaction_cycles(const FwConfig<S>& cfg) {
