@@ -100,6 +100,25 @@ inline JointVector<S, kMaxJoints> joints(const S* v, std::size_t n) {
   return j;
 }
 
+// The velocity of the actual-zone check: the actual direction of motion at no more than the speed
+// the last command allows, per joint: |qa_i| <= delta_sent |qd_n,i|. An obeying robot may still
+// move at the speed of an earlier, higher command for its reaction time (a new vision frame can
+// lower delta from 1 to 0.28 in one cycle); that speed was verified against the human of then, it
+// brakes within T_r (inside every zone), and a speed above the envelope is the obey monitor's.
+// Without the cap the check tripped on such a robot (dz fw-sim --command-lag 0.008, test
+// fwsim_command_lag). A robot whose speed obeys but whose direction does not keeps its zone.
+// A non-finite estimate stays non-finite (the closed form refuses it: a collision).
+template <class S>
+inline JointVector<S, kMaxJoints> actual_zone_velocity(const FwState<S>& fw, std::size_t n) {
+  JointVector<S, kMaxJoints> qa = joints(fw.obey.qd_est, n);
+  for (std::size_t i = 0; i < n && i < kMaxJoints; ++i) {  // bound: kMaxJoints
+    const auto j = static_cast<Eigen::Index>(i);
+    const S cap = fw.delta_sent * std::fabs(fw.robot.qd_n[i]);
+    if (std::fabs(qa[j]) > cap) qa[j] = std::copysign(cap, qa[j]);
+  }
+  return qa;
+}
+
 inline void raise(std::uint32_t& present, StopCause c) { present |= CauseTracker::bit(c); }
 
 // (2)-(3): inputs and the input monitors. Returns the causes present from the inputs alone.
@@ -235,19 +254,7 @@ inline std::uint32_t compute_delta(FwState<S>& fw, const FwConfig<S>& cfg, Micro
   // Zone at the ACTUAL velocity against the human inflated by the margin less the human travel
   // during one reaction time plus two periods (the lag of an obeying robot, docs/firmware.md).
   if (have_estimate) {
-    // The actual direction of motion at no more than the speed the last command allows, per
-    // joint: |qa_i| <= delta_sent |qd_n,i|. An obeying robot may still move at the speed of an
-    // earlier, higher command for its reaction time (a new vision frame can lower delta from 1 to
-    // 0.28 in one cycle); that speed was verified against the human of then, it brakes within
-    // T_r (inside every zone), and a speed above the envelope is the obey monitor's. Without the
-    // clamp the check tripped on such a robot (dz fw-sim --command-lag 0.008, test
-    // fwsim_command_lag). A robot whose speed obeys but whose direction does not keeps its zone.
-    JointVector<S, kMaxJoints> qa = joints(fw.obey.qd_est, n);
-    for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxJoints
-      const auto j = static_cast<Eigen::Index>(i);
-      const S cap = fw.delta_sent * std::fabs(fw.robot.qd_n[i]);
-      if (std::fabs(qa[j]) > cap) qa[j] = std::copysign(cap, qa[j]);
-    }
+    const JointVector<S, kMaxJoints> qa = actual_zone_velocity(fw, n);
     const S lag = cfg.safety.braking.Tr + S(2) * cfg.safety.control_period;
     const S reduced = std::fmax(S(0), fw.margin - MarginConstants<S>::kArmSpeed * lag);
     bool clear = build_cover(fw.vision.shapes, fw.vision.n_shapes, reduced, fw.cover_actual) == Status::Ok;

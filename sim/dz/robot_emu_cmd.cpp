@@ -2,7 +2,7 @@
 // "Emulators"): RobotState out every 2 ms, SpeedCommand in, the Comau Smart SiX of `dz demo`
 // following the bridge cycle through sim/plant's scaled-time controller at the delta received.
 // It keeps the ground truth (its own q, the scripted human at the same scenario time) and runs
-// the referee (sim/referee) in a low-priority worker thread off the real-time loop
+// the referee (sim/referee) in a worker thread off the real-time loop
 // (sim/emu/referee_worker.hpp); every change of the received command is logged with its time.
 #include <cmath>
 #include <cstdlib>

@@ -191,17 +191,15 @@ void print_mismatch(const replay::CycleOutputs& got, const replay::CycleOutputs&
                bits(want.margin), got.diag_code, want.diag_code);
 }
 
-// The actual-zone check's slack for --trace: the largest factor f <= 2 such that the zone at
-// f * qd_est is clear against this cycle's reduced cover (1: the check's limit; < 1: it
-// collided), from the closed form at 2 qd_est. -1: no check this cycle or the closed form failed.
+// The actual-zone check's slack for --trace: the largest factor f <= 2 such that the zone at f
+// times the check's velocity (actual_zone_velocity: q̇_est capped at the command) is clear
+// against this cycle's reduced cover (1: the check's limit; < 1: it collided), from the closed
+// form at twice that velocity. -1: no check this cycle or the closed form failed.
 double actual_zone_factor(const fw::FwConfig<float>& cfg, const fw::FwState<float>& s) {
   if (!(s.actual_zone_delta >= 0.0f)) return -1;
   const std::size_t n = cfg.chain.n_joints;
-  JointVector<float, kMaxJoints> q = JointVector<float, kMaxJoints>::Zero(), qa = q;
-  for (std::size_t i = 0; i < n; ++i) {
-    q[static_cast<Eigen::Index>(i)] = s.robot.q[i];
-    qa[static_cast<Eigen::Index>(i)] = 2.0f * s.obey.qd_est[i];
-  }
+  const JointVector<float, kMaxJoints> q = fw::exec_detail::joints(s.robot.q, n);
+  const JointVector<float, kMaxJoints> qa = 2.0f * fw::exec_detail::actual_zone_velocity(s, n);
   WireModel<float, kMaxJoints> wa;
   static fw::SphereCover<float> scratch;
   if (wire_model(cfg.chain, q, qa, wa) != Status::Ok) return -1;
