@@ -6,7 +6,7 @@
 # bit-identical to the recording), runs the image dz_fw_replay under qemu-system-arm -M mps2-an500
 # -icount shift=0, and compares every cycle's outputs bit for bit (dzfw-replay compare; per-cycle
 # instructions and stack in WORK_DIR/report/fw-replay.csv). BUDGET (instructions per step() of a
-# non-SELFTEST cycle, default 960000 = the 2 ms period at 480 MHz; 0 = report only) and
+# non-SELFTEST cycle, default 480000 = the 1 ms cycle budget at 480 MHz; 0 = report only) and
 # SELFTEST_BUDGET (default 480000 = the 1 ms cycle budget) fail the run when exceeded.
 # Needs DZFW_REPLAY (default build/host-release/sim/dzfw-replay) and TARGET_BUILD (default
 # build/cortex-m7).
@@ -32,6 +32,6 @@ t1=$SECONDS
 (cd "$work" && timeout "${QEMU_TIMEOUT:-3000}" qemu-system-arm -M mps2-an500 -nographic -icount shift=0 \
    -semihosting-config enable=on,target=native -kernel "$image" -append "replay.dzfr target.dzfo") || true
 t2=$SECONDS
-"$DZFW_REPLAY" compare "$work/replay.dzfr" "$work/target.dzfo" --budget "${BUDGET:-960000}" \
+"$DZFW_REPLAY" compare "$work/replay.dzfr" "$work/target.dzfo" --budget "${BUDGET:-480000}" \
   --selftest-budget "${SELFTEST_BUDGET:-480000}" --report "$work/report" | tee "$work/report/fw-replay-summary.txt"
 echo "target-fw-replay ($name): generate + host replay $((t1 - t0)) s, qemu $((t2 - t1)) s"

@@ -45,15 +45,16 @@ struct C2Outcome {
 };
 
 // delta2 = closed_form_delta over the cover (product entry: strict parameter set only).
+// delta_stop: see closed_form_link_delta (default 1: the full value; channel2_check passes delta1).
 template <class S, std::size_t N>
 inline ClosedFormResult<S> channel2_delta(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                                           const JointVector<S, N>& qd_n,
                                           const SphereCover<S>& cover,
-                                          const SafetyParams<S>& params) {
+                                          const SafetyParams<S>& params, S delta_stop = S(1)) {
   ClosedFormObstacles<S> obs;
   obs.spheres = cover.s;
   obs.n_spheres = cover.n;
-  return closed_form_delta(chain, q, qd_n, obs, params);
+  return closed_form_delta(chain, q, qd_n, obs, params, delta_stop);
 }
 
 // Pure decision of the table above, from channel 1's delta and channel 2's result.
@@ -88,8 +89,12 @@ inline C2Outcome<S> channel2_decide(S delta1, const ClosedFormResult<S>& c2, Sta
   return o;
 }
 
-// channel2_delta over the spheres of `cover` that can reach a zone (prune.hpp); `scratch` holds
-// them. `wire` is the wire model at (q, qd_n). Same result as the unpruned call.
+// channel2_delta over the spheres of `cover` that can reach a zone at delta_stop (prune.hpp);
+// `scratch` holds them. `wire` is the wire model at (q, qd_n).
+// delta_stop = 1 (default): the same result as the unpruned call.
+// delta_stop = d in [0, 1) (a checker confirming d): a dropped sphere is clear of every zone at
+// d, hence at every delta <= d (nested zones); whenever the result lies below d it is the value
+// over the whole cover, otherwise the result is >= d (what closed_form_link_delta guarantees).
 template <class S, std::size_t N>
 inline ClosedFormResult<S> channel2_delta_pruned(const DhChain<S, N>& chain,
                                                  const JointVector<S, N>& q,
@@ -97,16 +102,22 @@ inline ClosedFormResult<S> channel2_delta_pruned(const DhChain<S, N>& chain,
                                                  const WireModel<S, N>& wire,
                                                  const SphereCover<S>& cover,
                                                  const SafetyParams<S>& params,
-                                                 SphereCover<S>& scratch) {
+                                                 SphereCover<S>& scratch, S delta_stop = S(1)) {
   BrakingLaw<S> law;
   const Status ls = make_braking_law(params.braking(), qd_n.data(), chain.n_joints, law);
   if (ls != Status::Ok) return channel2_delta(chain, q, qd_n, cover, params);  // answers the error
-  prune_cover(cover, wire, chain, law.Tb(S(1)), scratch);
-  return channel2_delta(chain, q, qd_n, scratch, params);
+  // Reach time k(d) = d T(d) (prune.hpp) at d = delta_stop within [0, 1]; NaN or above 1 -> 1.
+  const S d = delta_stop >= S(0) && delta_stop < S(1) ? delta_stop : S(1);
+  prune_cover(cover, wire, chain, law.product(d), scratch);
+  return channel2_delta(chain, q, qd_n, scratch, params, delta_stop);
 }
 
 // Channel 2 complete: FK cross-check of `wire` (the wire model the executive computed with the
-// core at q, qd_n), closed form over the pruned cover, decision.
+// core at q, qd_n), closed form over the cover pruned at delta1, decision. Channel 2 CHECKS
+// delta1 rather than recomputing its own optimum: its value is exact wherever it lies below
+// delta1 (Limited, Disagree) and only known to be >= delta1 otherwise (Confirmed), so the
+// verdict and delta_out are those of the full computation; delta2_lo of a Confirmed cycle is a
+// lower bound of channel 2's optimum that is >= delta1.
 template <class S, std::size_t N>
 inline C2Outcome<S> channel2_check(const DhChain<S, N>& chain, const JointVector<S, N>& q,
                                    const JointVector<S, N>& qd_n, const WireModel<S, N>& wire,
@@ -115,7 +126,8 @@ inline C2Outcome<S> channel2_check(const DhChain<S, N>& chain, const JointVector
                                    SphereCover<S>& scratch) {
   S fk_err = S(0);
   const Status fk = fk_cross_check(chain, q.data(), wire, cfg.fk_tol, fk_err);
-  const ClosedFormResult<S> c2 = channel2_delta_pruned(chain, q, qd_n, wire, cover, params, scratch);
+  const ClosedFormResult<S> c2 = channel2_delta_pruned(chain, q, qd_n, wire, cover, params, scratch,
+                                                           delta1);
   return channel2_decide(delta1, c2, fk, fk_err, cfg);
 }
 

@@ -1,8 +1,9 @@
 // Broad phase of channel 2: the cover spheres that can reach some link's EXACT zone at some
-// delta in [0, 1]. The zone of link point s is the ball B(r_s + k v_s, k |v_s|) with
-// k = delta T(delta) / 2 <= T(1) / 2 (eq. 3, braking.hpp), so it lies within T(1) |v_s| <=
-// T(1) max(|v_a|, |v_b|) of r_s (|v_s| is convex in s). A sphere farther than that from every
-// link segment can never limit delta and is dropped (the closed form accepts any subset of the
+// delta in [0, d]. The zone of link point s is the ball B(r_s + k v_s, k |v_s|) with
+// k = delta T(delta) / 2 <= d T(d) / 2 (eq. 3, braking.hpp; k is increasing), so it lies within
+// t |v_s| <= t max(|v_a|, |v_b|) of r_s (|v_s| is convex in s) with the reach time
+// t = d T(d) (= T(1) for d = 1). A sphere farther than that from every link segment can never
+// hold delta below d and is dropped (the closed form accepts any subset of the
 // human containing the spheres it is applied to, docs/braking-and-margins.md). Thick links
 // (clearance > 0, eqs. 15-18) scale the zone by 1/beta*: nothing is pruned then. Distances are
 // compared with an outward slack of 1e-3 relative + 1 mm, so rounding never drops a sphere.
@@ -17,16 +18,16 @@ namespace dz::fw {
 
 template <class S, std::size_t N>
 inline void prune_cover(const SphereCover<S>& in, const WireModel<S, N>& w,
-                        const DhChain<S, N>& chain, S T1, SphereCover<S>& out) {
+                        const DhChain<S, N>& chain, S reach_time, SphereCover<S>& out) {
   const std::size_t nl = w.n_frames >= 2 && w.n_frames <= N + 2 ? w.n_frames - 1 : 0;
   bool thick = false;
   for (std::size_t i = 0; i < nl; ++i) thick = thick || !(chain.clearance[i] == S(0));  // bound: N + 1
   out.n = 0;
   for (std::size_t j = 0; j < in.n && j < kMaxCoverSpheres; ++j) {  // bound: kMaxCoverSpheres
-    bool keep = thick || nl == 0 || !(T1 >= S(0)) || !is_finite(T1);  // NaN: keep everything
+    bool keep = thick || nl == 0 || !(reach_time >= S(0)) || !is_finite(reach_time);  // NaN: keep everything
     for (std::size_t i = 0; i < nl && !keep; ++i) {  // bound: N + 1
       const S vmax = std::fmax(w.velocity[i].norm(), w.velocity[i + 1].norm());
-      const S reach = T1 * vmax;
+      const S reach = reach_time * vmax;
       S d2 = S(0);
       (void)cf_detail::segment_closest(w.origin[i], w.origin[i + 1], in.s[j].c, d2);
       const S gap = std::sqrt(d2) - in.s[j].r;

@@ -61,12 +61,47 @@ inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObs
   return d;
 }
 
+// Index of the obstacle nearest to the link segment (points first, then spheres; the first of
+// equals), -1 if there is none. Diagnostics only.
+template <class S>
+inline int nearest_obstacle(const LinkState<S>& link, const ClosedFormObstacles<S>& obs) {
+  S best = cf_detail::inf<S>();
+  int arg = -1;
+  for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
+    S d2 = S(0);
+    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.points[i], d2);
+    if (std::sqrt(d2) < best) { best = std::sqrt(d2); arg = int(i); }
+  }
+  for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
+    S d2 = S(0);
+    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
+    const S g = std::fmax(S(0), std::sqrt(d2) - obs.spheres[i].r);
+    if (g < best) { best = g; arg = int(obs.n_points + i); }
+  }
+  return arg;
+}
+
+// Product bound above which one sphere cannot hold delta below delta_stop (eq. 18: k(delta) <=
+// beta* K), with a relative slack of 1e-3 so that delta_for_product's rounding cannot land below
+// delta_stop. +inf (no early stop) when delta_stop is NaN or negative or beta* is not positive.
+template <class S>
+inline S sphere_stop_bound(const BrakingLaw<S>& law, S beta, S delta_stop) {
+  if (!(delta_stop >= S(0)) || !(beta > S(0))) return cf_detail::inf<S>();
+  const S k = law.product(delta_stop) * S(1.001) / beta;
+  return k >= S(0) ? k : cf_detail::inf<S>();  // NaN: no early stop
+}
+
 // delta bracket of one link. Delta = clearance (eq. 15-18), d_min = distance of the segment to the
 // whole human (eq. 17; pass +inf with Delta = 0 for a thin link). limiting = obstacle index or -1.
+// delta_stop: a sphere's refinement stops once it cannot hold delta below delta_stop
+// (sphere_stop_bound). Whenever the full result lies below delta_stop the result is identical
+// (the spheres stopped early are not the minimum); otherwise delta_lo >= delta_stop. The default 1
+// changes nothing (delta saturates at 1); +inf refines every sphere fully. delta_lo is
+// conservative in every case (each K_lo is a lower bound).
 template <class S>
 inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormObstacles<S>& obs,
                                      const BrakingLaw<S>& law, S Delta, S d_min, S& delta_lo,
-                                     S& delta_hi, int& limiting) {
+                                     S& delta_hi, int& limiting, S delta_stop = S(1)) {
   const Status os = obs.validate();
   if (os != Status::Ok) return os;
   if (!is_finite(law.c0) || !is_finite(law.c1)) return Status::NonFinite;
@@ -92,7 +127,15 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
     delta_lo = delta_hi = S(1);
     return Status::Ok;
   }
+  // Contact (eq. 3 never holds) or inside the clearance (beta* = 0, eq. 17): delta = 0 whatever
+  // the product bounds, so none is computed; the limiting obstacle is the nearest one.
+  if (!(d_min > contact_tolerance<S>()) || !(beta > S(0))) {
+    delta_lo = delta_hi = S(0);
+    limiting = nearest_obstacle(link, obs);
+    return Status::Ok;
+  }
   S K_lo = cf_detail::inf<S>(), K_hi = cf_detail::inf<S>();
+  const S K_stop = sphere_stop_bound(law, beta, delta_stop);
   for (std::size_t i = 0; i < obs.n_points; ++i) {  // bound: kMaxShapes
     S K = S(0);
     const Status st = point_product_bound(link, obs.points[i], K);
@@ -102,19 +145,13 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   }
   for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
     S lo = S(0), hi = S(0);
-    const Status st = sphere_product_bound(link, obs.spheres[i], lo, hi);
+    const Status st = sphere_product_bound(link, obs.spheres[i], lo, hi, K_stop);
     if (st != Status::Ok) return st;
     if (lo < K_lo) { K_lo = lo; limiting = int(obs.n_points + i); }
     K_hi = std::fmin(K_hi, hi);
   }
-  if (!(d_min > contact_tolerance<S>()) || K_lo == S(0)) {  // contact: never safe
-    delta_lo = S(0); delta_hi = S(0);
-    return Status::Ok;
-  }
-  if (!(beta > S(0))) {  // inside the clearance (beta* = 0, eq. 17): a moving link must rest
-    delta_lo = delta_hi = S(0);
-    return Status::Ok;
-  }
+  // K_lo = 0 (contact with one obstacle within contact_tolerance, or K_stop = 0) gives delta_lo = 0
+  // below; a contact also has K_hi = 0, hence delta_hi = 0.
   // Eq. 18: delta T_b(delta) / beta* <= K  <=>  k(delta) <= beta* K.
   const S lo = law.delta_for_product(is_finite(K_lo) ? beta * K_lo : K_lo);
   const S hi = law.delta_for_product(is_finite(K_hi) ? beta * K_hi : K_hi);
@@ -129,11 +166,12 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
 }
 
 // delta = min over links; d_min of eq. 17 is taken over all obstacles given (the whole human).
-// clearance may be nullptr (thin links). Any non-Ok status leaves delta = 0.
+// clearance may be nullptr (thin links). Any non-Ok status leaves delta = 0. delta_stop as in
+// closed_form_link_delta (a checker that only confirms a given delta passes that delta).
 template <class S>
 inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::size_t n_links,
                                              const S* clearance, const ClosedFormObstacles<S>& obs,
-                                             const BrakingLaw<S>& law) {
+                                             const BrakingLaw<S>& law, S delta_stop = S(1)) {
   ClosedFormResult<S> r;
   if (links == nullptr || n_links < 1 || n_links > kMaxLinks) { r.status = Status::InvalidArgument; return r; }
   const Status os = obstacles_in_domain(obs);  // before d_min is computed from them
@@ -145,7 +183,7 @@ inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::siz
     const S d_min = segment_obstacle_distance(links[i], obs);
     S lo = S(0), hi = S(0);
     int lim = -1;
-    const Status st = closed_form_link_delta(links[i], obs, law, Delta, d_min, lo, hi, lim);
+    const Status st = closed_form_link_delta(links[i], obs, law, Delta, d_min, lo, hi, lim, delta_stop);
     if (st != Status::Ok) {
       ClosedFormResult<S> bad;
       bad.status = st;
@@ -169,7 +207,8 @@ inline ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
                                              const kin_detail::JointArg<S, N>& q,
                                              const kin_detail::JointArg<S, N>& qd_n,
                                              const ClosedFormObstacles<S>& obs,
-                                             const BrakingPolicy<S>& braking) {
+                                             const BrakingPolicy<S>& braking,
+                                             S delta_stop = S(1)) {
   static_assert(N + 1 <= kMaxLinks, "chain capacity exceeds kMaxLinks");
   ClosedFormResult<S> bad;
   // As delta_search: q within the chain's limits, |qd_n| <= qd_max (the FK domain).
@@ -193,7 +232,7 @@ inline ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
     bad.status = Status::OutOfRange;
     return bad;
   }
-  return closed_form_delta(links, nl, chain.clearance, obs, law);
+  return closed_form_delta(links, nl, chain.clearance, obs, law, delta_stop);
 }
 
 }  // namespace dz

@@ -146,8 +146,16 @@ inline Status point_product_bound(const LinkState<S>& link, const Vec3<S>& r_o, 
 // Bracket [K_lo, K_hi] of the product bound of one sphere obstacle (centre c, radius rho >= 0)
 // against one thin link: K_lo <= K <= K_hi (K_lo is the conservative answer). K = 0 on contact
 // (the segment meets the closed ball).
+// K_stop: the caller only needs to know whether K is at least K_stop (closed_form_link_delta
+// passes the bound above which delta saturates or stops mattering). The refinement then stops
+// once K_lo >= K_stop, and a sphere whose gap g to the segment exceeds K_stop max(|v_a|, |v_b|)
+// (with a relative slack of 1e-3 and 0.1 mm) is answered without any piece: K >= g / max|v_s|
+// > K_stop (A = (|w|-rho)(|w|+rho), B <= (|w|+rho)|v_s|, |v_s| convex in s), reported as
+// [K_lo, K_hi] = [K_stop, +inf]. The bracket stays valid either way; +inf (the default) refines
+// to the gap kSphereRelGap or the step bound.
 template <class S>
-inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sph, S& K_lo, S& K_hi) {
+inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sph, S& K_lo, S& K_hi,
+                                   S K_stop = std::numeric_limits<S>::infinity()) {
   const Status ls = link.validate();
   if (ls != Status::Ok) return ls;
   const Status ss = sph.validate();
@@ -155,6 +163,15 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   S d2 = S(0);
   (void)cf_detail::segment_closest(link.r_a, link.r_b, sph.c, d2);
   if (!(std::sqrt(d2) > sph.r + contact_tolerance<S>())) { K_lo = S(0); K_hi = S(0); return Status::Ok; }
+  if (K_stop >= S(0) && is_finite(K_stop)) {  // far sphere: K > K_stop without the pieces
+    const S gap = std::sqrt(d2) - sph.r;
+    const S vmax = std::fmax(link.v_a.norm(), link.v_b.norm());
+    if (gap > K_stop * vmax * S(1.001) + S(1e-4)) {
+      K_lo = K_stop;
+      K_hi = cf_detail::inf<S>();
+      return Status::Ok;
+    }
+  }
   const Vec3<S> w_a = sph.c - link.r_a, r_ba = link.r_b - link.r_a, v_ba = link.v_b - link.v_a;
   const S rho = sph.r;
   Quadratic<S> A, Q;
@@ -207,6 +224,7 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
       if (p_val[j] < p_val[w]) w = j;
     }
     if (!is_finite(p_val[w])) break;                                  // unconstrained
+    if (p_val[w] >= K_stop) break;                                    // K >= K_stop: enough
     if (hi_best - p_val[w] <= kSphereRelGap<S>() * hi_best) break;     // gap small enough
     const S mid = S(0.5) * (p_lo[w] + p_hi[w]);
     if (!(mid > p_lo[w] && mid < p_hi[w])) break;                      // cannot split further

@@ -40,18 +40,18 @@ namespace dz {
                                                    std::size_t, S, S&);                         \
   template struct Quadratic<S>;                                                                 \
   template Status point_product_bound<S>(const LinkState<S>&, const Vec3<S>&, S&);              \
-  template Status sphere_product_bound<S>(const LinkState<S>&, const Sphere<S>&, S&, S&);       \
+  template Status sphere_product_bound<S>(const LinkState<S>&, const Sphere<S>&, S&, S&, S);    \
   template struct ClosedFormObstacles<S>;                                                       \
   template struct ClosedFormResult<S>;                                                          \
   template S segment_obstacle_distance<S>(const LinkState<S>&, const ClosedFormObstacles<S>&);  \
   template Status closed_form_link_delta<S>(const LinkState<S>&, const ClosedFormObstacles<S>&, \
-                                            const BrakingLaw<S>&, S, S, S&, S&, int&);          \
+                                            const BrakingLaw<S>&, S, S, S&, S&, int&, S);       \
   template ClosedFormResult<S> closed_form_delta<S>(const LinkState<S>*, std::size_t, const S*, \
                                                     const ClosedFormObstacles<S>&,              \
-                                                    const BrakingLaw<S>&);                \
+                                                    const BrakingLaw<S>&, S);                   \
   template ClosedFormResult<S> closed_form_delta<S, kMaxJoints>(                                \
       const DhChain<S, kMaxJoints>&, const JointVector<S, kMaxJoints>&,                         \
-      const JointVector<S, kMaxJoints>&, const ClosedFormObstacles<S>&, const BrakingPolicy<S>&);
+      const JointVector<S, kMaxJoints>&, const ClosedFormObstacles<S>&, const BrakingPolicy<S>&, S);
 
 DZ_POLICIES_INSTANTIATE(float)
 DZ_POLICIES_INSTANTIATE(double)

@@ -45,12 +45,12 @@ ClosedFormResult<S> closed_form_delta(const DhChain<S, N>& chain,
                                       const kin_detail::JointArg<S, N>& q,
                                       const kin_detail::JointArg<S, N>& qd_n,
                                       const ClosedFormObstacles<S>& obs,
-                                      const SafetyParams<S>& params) {
+                                      const SafetyParams<S>& params, S delta_stop = S(1)) {
   if (!is_product_params(params)) {
     ClosedFormResult<S> r;  // InvalidArgument, delta 0
     return r;
   }
-  return closed_form_delta(chain, q, qd_n, obs, params.braking());
+  return closed_form_delta(chain, q, qd_n, obs, params.braking(), delta_stop);
 }
 
 }  // namespace dz

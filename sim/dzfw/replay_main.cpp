@@ -4,6 +4,9 @@
 //   run FILE.dzfr --out OUT.dzfo [--trace CSV]  replay through the host float build; every cycle's
 //                                              outputs must equal the recorded ones bit for bit;
 //                                              --trace: one CSV row of monitor internals per cycle
+//                                              --profile A:B: callgrind collects only the step()
+//                                              calls of cycles A..B (run under valgrind
+//                                              --tool=callgrind --collect-atstart=no)
 //   compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]
 //                                              outputs of another replay (the target image
 //                                              dz_fw_replay) against the recording, bit for bit,
@@ -17,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <valgrind/callgrind.h>
+
 #include "sim/dzfw/replay_io.hpp"
 #include "tests/firmware/fw_harness.hpp"
 
@@ -27,7 +32,7 @@ using H = fw::test::Harness<float>;
 
 const char* kUsage =
     "usage: dzfw-replay generate --scene ci|full --out FILE.dzfr\n"
-    "       dzfw-replay run FILE.dzfr --out OUT.dzfo [--trace CSV]\n"
+    "       dzfw-replay run FILE.dzfr --out OUT.dzfo [--trace CSV] [--profile FIRST:LAST]\n"
     "       dzfw-replay compare FILE.dzfr OUT.dzfo [--budget N] [--selftest-budget N] [--report DIR]\n"
     "  scenes: ci   boot, clean run, a human walking into the zone, vision blind, a cycle\n"
     "               overrun with refused and accepted resets (about 2 100 cycles)\n"
@@ -37,6 +42,8 @@ const char* kUsage =
     "                       the 1 ms cycle budget of a 480 MHz Cortex-M7 at one instruction per\n"
     "                       clock, docs/firmware.md \"Cycle time\"); 0: report only\n"
     "  --selftest-budget N  the same for the SELFTEST cycle (default 480000); 0: report only\n"
+    "  --profile A:B        under valgrind --tool=callgrind --collect-atstart=no: collect only\n"
+    "                       the step() calls of cycles A..B\n"
     "exit: 0 ok, 1 parity mismatch or budget exceeded, 2 usage or file error\n";
 
 int usage(const char* what) {
@@ -209,9 +216,18 @@ double actual_zone_factor(const fw::FwConfig<float>& cfg, const fw::FwState<floa
 
 int cmd_run(const std::vector<std::string>& a) {
   std::string in, out, trace_path;
+  std::uint32_t prof_first = 1, prof_last = 0;  // empty range: no profiling
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
     else if (a[i] == "--trace" && i + 1 < a.size()) trace_path = a[++i];
+    else if (a[i] == "--profile" && i + 1 < a.size()) {
+      unsigned first = 0, last = 0;
+      char tail = 0;
+      if (std::sscanf(a[++i].c_str(), "%u:%u%c", &first, &last, &tail) != 2 || first > last)
+        return usage("--profile needs FIRST:LAST cycle indices");
+      prof_first = first;
+      prof_last = last;
+    }
     else if (in.empty() && a[i].rfind("--", 0) != 0) in = a[i];
     else return usage(("unknown or incomplete option '" + a[i] + "'").c_str());
   }
@@ -248,7 +264,10 @@ int cmd_run(const std::vector<std::string>& a) {
       std::fclose(f);
       return 2;
     }
+    const bool prof = k >= prof_first && k <= prof_last;
+    if (prof) CALLGRIND_TOGGLE_COLLECT;
     const fw::FwOutputs<float> o = fw::step(state, r.cfg, inputs, now, last);
+    if (prof) CALLGRIND_TOGGLE_COLLECT;
     const replay::CycleOutputs got = replay::outputs_of(k, o, state);
     if (tr != nullptr) {
       float qd_max = 0.0f;

@@ -3,6 +3,7 @@
 // decision table row by row; the diverse FK agrees with the core's and catches a corrupted model.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "firmware/channel2/channel2.hpp"
@@ -103,7 +104,8 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
   ASSERT_TRUE(params.valid());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-1, 1), M(0.0, 0.6);
-  int confirmed = 0, limited = 0, disagree = 0, positive = 0, pruned = 0;
+  int confirmed = 0, limited = 0, disagree = 0, positive = 0, pruned = 0, checked_early = 0,
+      mid_confirmed = 0;
   static ObstacleSet<S> set;
   for (int trial = 0; trial < 300; ++trial) {
     JointVector<S, kMaxJoints> q = JointVector<S, kMaxJoints>::Zero(), qd = q;
@@ -131,11 +133,31 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
     ASSERT_EQ(d1.status, Status::Ok);
     static SphereCover<S> scratch;
     const C2Outcome<S> o = channel2_check(chain, q, qd, w, cover, params, d1.delta, Channel2Config<S>{}, scratch);
-    // Pruning never changes channel 2's value: the unpruned closed form gives the same delta.
-    const ClosedFormResult<S> full = channel2_delta(chain, q, qd, cover, params);
+    // Channel 2 checks delta1 (pruned at delta1, refinement stopped once a sphere cannot hold
+    // delta below delta1): the verdict and the output are those of the full closed form over the
+    // whole cover (no pruning, every sphere refined: delta_stop = +inf), and its value is exact
+    // below delta1 and >= delta1 otherwise.
+    const ClosedFormResult<S> full =
+        channel2_delta(chain, q, qd, cover, params, std::numeric_limits<S>::infinity());
     ASSERT_EQ(full.status, Status::Ok);
-    EXPECT_EQ(o.delta2_lo, full.delta) << "trial " << trial;
+    S fk_err = S(0);
+    const Status fk = fk_cross_check(chain, q.data(), w, Channel2Config<S>{}.fk_tol, fk_err);
+    const C2Outcome<S> of = channel2_decide(d1.delta, full, fk, fk_err, Channel2Config<S>{});
+    EXPECT_EQ(o.verdict, of.verdict) << "trial " << trial;
+    EXPECT_EQ(o.delta_out, of.delta_out) << "trial " << trial;
+    if (full.delta < d1.delta) {
+      EXPECT_EQ(o.delta2_lo, full.delta) << "trial " << trial;
+    } else {
+      EXPECT_GE(o.delta2_lo, d1.delta) << "trial " << trial;
+      EXPECT_LE(o.delta2_lo, full.delta) << "trial " << trial;  // a lower bound of the full value
+    }
+    // The default delta_stop = 1 changes nothing: bit-identical to the fully refined value.
+    const ClosedFormResult<S> dflt = channel2_delta(chain, q, qd, cover, params);
+    EXPECT_EQ(dflt.delta, full.delta) << "trial " << trial;
+    EXPECT_EQ(dflt.delta_upper, full.delta_upper) << "trial " << trial;
     pruned += scratch.n < cover.n;
+    checked_early += full.delta >= d1.delta && o.delta2_lo < full.delta;
+    mid_confirmed += o.verdict == C2Verdict::Confirmed && d1.delta > 0 && d1.delta < 1;
     ASSERT_NE(o.verdict, C2Verdict::Fault);
     confirmed += o.verdict == C2Verdict::Confirmed;
     limited += o.verdict == C2Verdict::Limited;
@@ -153,8 +175,11 @@ void output_keeps_exact_zone_clear(typename BrakingPolicy<S>::Mode mode, double 
     }
   }
   std::printf("channel 2 verdicts over 300 scenes: confirmed %d, limited %d, disagree %d; delta2 > 0 in %d; "
-              "spheres pruned in %d\n", confirmed, limited, disagree, positive, pruned);
+              "spheres pruned in %d; value stopped early at delta1 in %d; confirmed with 0 < delta1 < 1 in %d\n",
+              confirmed, limited, disagree, positive, pruned, checked_early, mid_confirmed);
   EXPECT_GT(pruned, 30);  // the pruning is exercised
+  EXPECT_GT(mid_confirmed, 5);  // the check at delta1 is exercised where it matters
+  EXPECT_GT(checked_early, 4);   // and it does stop early (the value differs from the full one)
   EXPECT_GT(positive, 100);  // the oracle is exercised on moving, unblocked scenes
   EXPECT_GT(confirmed + limited, 200);
 }

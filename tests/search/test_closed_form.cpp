@@ -306,5 +306,111 @@ TEST(ClosedForm, MultiLinkAndFloat) {
   EXPECT_LT(worst_float, 1e-3);
 }
 
+
+// K_stop of sphere_product_bound: the bracket stays valid (K_lo <= K <= K_hi against brute
+// force), and either K_lo >= K_stop or the bound is the fully refined one, bit for bit.
+TEST(ClosedFormStop, SphereBoundWithStopKeepsTheBracket) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<double> P(0.0, 1.0);
+  int stopped = 0, far = 0, identical = 0;
+  for (int t = 0; t < kRandomTrials; ++t) {
+    const LinkState<double> l = bf::rand_link(rng);
+    Sphere<double> s;
+    s.c = bf::near_point(rng, l, 0.8);
+    s.r = 0.3 * P(rng);
+    double lo = 0, hi = 0, flo = 0, fhi = 0;
+    ASSERT_EQ(sphere_product_bound(l, s, flo, fhi), Status::Ok);
+    // Stops around the true value: below, at and above it, and 0.
+    const double pick[4] = {0.0, flo * 0.5, flo * (1 + 1e-6), std::isfinite(flo) ? flo * 2 : 1.0};
+    const double K_stop = pick[t % 4];
+    ASSERT_EQ(sphere_product_bound(l, s, lo, hi, K_stop), Status::Ok);
+    double dist2 = 0;
+    (void)cf_detail::segment_closest(l.r_a, l.r_b, s.c, dist2);
+    if (std::sqrt(dist2) <= s.r) {  // contact: K = 0 whatever K_stop
+      EXPECT_EQ(lo, 0.0);
+      EXPECT_EQ(hi, 0.0);
+      continue;
+    }
+    const double Kb = bf::sphere_K(l, s.c, s.r);
+    if (std::isfinite(Kb)) {
+      ASSERT_LE(lo, Kb * (1 + 1e-12) + 1e-15) << "trial " << t;
+      ASSERT_GE(hi, Kb * (1 - 1e-9) - 1e-12) << "trial " << t;
+    }
+    ASSERT_LE(lo, hi);
+    ASSERT_LE(lo, flo) << "trial " << t;  // never above the fully refined bound
+    if (lo == flo && hi == fhi) {
+      ++identical;
+    } else {
+      ASSERT_GE(lo, K_stop) << "trial " << t;  // stopped only once K >= K_stop is proven
+      ++stopped;
+      far += std::isinf(hi);
+    }
+  }
+  std::printf("sphere K_stop: identical %d, stopped early %d (answered without pieces %d)\n", identical,
+              stopped, far);
+  EXPECT_GT(stopped, kRandomTrials / 10);  // both paths are exercised
+  EXPECT_GT(far, kRandomTrials / 100);
+  EXPECT_GT(identical, kRandomTrials / 10);
+}
+
+// delta_stop of closed_form_delta: conservative against the full value (delta_stop = +inf),
+// identical to it wherever it lies below delta_stop, >= delta_stop otherwise; the default (1)
+// is bit-identical to the full value. Thin and thick links, double and float.
+template <class S>
+void delta_stop_contract(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> P(0.0, 1.0);
+  const S inf = std::numeric_limits<S>::infinity();
+  int below = 0, above = 0;
+  for (int t = 0; t < 600; ++t) {
+    LinkState<S> links[4];
+    for (auto& l : links) {
+      const LinkState<double> d = bf::rand_link(rng);
+      l.r_a = d.r_a.cast<S>(); l.r_b = d.r_b.cast<S>(); l.v_a = d.v_a.cast<S>(); l.v_b = d.v_b.cast<S>();
+    }
+    Vec3<S> pts[3];
+    for (auto& p : pts) p = bf::rand_vec(rng, 1.5).cast<S>();
+    Sphere<S> sph[12];
+    for (auto& sp : sph) { sp.c = bf::rand_vec(rng, 1.5).cast<S>(); sp.r = S(0.2 * P(rng)); }
+    const S thin[4] = {S(0), S(0), S(0), S(0)}, thick[4] = {S(0), S(0.02), S(0.05), S(0)};
+    const S* clear = t % 2 ? thick : thin;
+    ClosedFormObstacles<S> o{pts, std::size_t(t % 3 == 0 ? 3 : 0), sph, 12};
+    const BrakingLaw<double> ld = bf::rand_law(rng);
+    BrakingLaw<S> law;
+    law.c0 = S(ld.c0);
+    law.c1 = S(ld.c1);
+    const ClosedFormResult<S> full = closed_form_delta(links, 4, clear, o, law, inf);
+    ASSERT_EQ(full.status, Status::Ok);
+    const ClosedFormResult<S> dflt = closed_form_delta(links, 4, clear, o, law);
+    EXPECT_EQ(dflt.delta, full.delta) << "trial " << t;
+    EXPECT_EQ(dflt.delta_upper, full.delta_upper) << "trial " << t;
+    EXPECT_EQ(dflt.limiting_link, full.limiting_link) << "trial " << t;
+    EXPECT_EQ(dflt.limiting_obstacle, full.limiting_obstacle) << "trial " << t;
+    const S picks[4] = {S(0), S(P(rng)), full.delta, std::fmin(S(1), full.delta * S(1.01))};
+    const S ds = picks[t % 4];
+    const ClosedFormResult<S> r = closed_form_delta(links, 4, clear, o, law, ds);
+    ASSERT_EQ(r.status, Status::Ok);
+    EXPECT_LE(r.delta, full.delta) << "trial " << t;  // conservative: never above the full value
+    EXPECT_GE(r.delta_upper, full.delta) << "trial " << t;
+    if (full.delta < ds) {
+      ++below;
+      EXPECT_EQ(r.delta, full.delta) << "trial " << t;
+      EXPECT_EQ(r.limiting_link, full.limiting_link) << "trial " << t;
+      for (std::size_t i = 0; i < 4; ++i)
+        if (full.per_link_delta[i] < ds) {
+          EXPECT_EQ(r.per_link_delta[i], full.per_link_delta[i]);
+        }
+    } else {
+      ++above;
+      EXPECT_GE(r.delta, ds) << "trial " << t;
+    }
+  }
+  EXPECT_GT(below, 60);
+  EXPECT_GT(above, 60);
+}
+
+TEST(ClosedFormStop, DeltaStopContractDouble) { delta_stop_contract<double>(31); }
+TEST(ClosedFormStop, DeltaStopContractFloat) { delta_stop_contract<float>(32); }
+
 }  // namespace
 }  // namespace dz

@@ -13,9 +13,10 @@ endforeach()
 dz_set_test(target_bsp TIMEOUT 120)
 dz_set_test(target_vectors TIMEOUT 120)
 dz_set_test(target_evidence TIMEOUT 300)
-# The firmware on the target (docs/firmware-replay.md): the deterministic `ci` replay (about
-# 2 100 cycles) through dz_fw_replay under QEMU, every cycle's outputs bit-identical to the host
-# float build, SELFTEST within the cycle budget; a corrupted replay is refused on both sides.
+# The firmware on the target (docs/firmware-replay.md): the deterministic `ci` and `full`
+# replays (about 2 100 and 17 800 cycles) through dz_fw_replay under QEMU, every cycle's outputs
+# bit-identical to the host float build, every cycle within the 1 ms cycle budget (480 000
+# instructions); a corrupted replay is refused on both sides. About 15 s.
 add_test(NAME target_fw_replay COMMAND bash ${script} fwreplay ${DZ_TARGET_BUILD_DIR} $<TARGET_FILE:dzfw-replay>
                                        ${CMAKE_CURRENT_BINARY_DIR}/fwreplay)
 dz_set_test(target_fw_replay TIMEOUT 120)

@@ -10,9 +10,10 @@
 #             trig_probe (which calls sin(double)) fails the double-libm check; stack-bound.py
 #             refuses recursion, alloca and an indirect call (three generated programs); the static stack
 #             bound covers the painted high-water mark of every vector
-#   fwreplay  (DZ is dzfw-replay here) toolchain/target-fw-replay.sh ci: the firmware's step() on
-#             the emulated M7 over the deterministic ci replay, every output bit-identical to the
-#             host float build, the SELFTEST cycle within 480 000 instructions; the static stack
+#   fwreplay  (DZ is dzfw-replay here) toolchain/target-fw-replay.sh ci and full: the firmware's
+#             step() on the emulated M7 over the deterministic replays, every output bit-identical
+#             to the host float build, every cycle (SELFTEST included) within the 1 ms cycle
+#             budget of 480 000 instructions; the static stack
 #             bound of step() covers the measured mark; one flipped bit is refused (exit 2) by the
 #             host and by the image
 set -euo pipefail
@@ -100,7 +101,10 @@ case "$case_" in
     ;;
   fwreplay)
     [ -f "$img/dz_fw_replay.elf" ] || { echo "dz_fw_replay.elf missing in $img" >&2; exit 1; }
-    DZFW_REPLAY="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-fw-replay.sh" ci "$work" || fail=1
+    # Every cycle within the 1 ms cycle budget (480 000 instructions), for both replays: ci and
+    # full (its 32-capsule human is the vision capacity).
+    BUDGET=480000 DZFW_REPLAY="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-fw-replay.sh" ci "$work" || fail=1
+    BUDGET=480000 DZFW_REPLAY="$dz" TARGET_BUILD="$tb" bash "$root/toolchain/target-fw-replay.sh" full "$work/full" || fail=1
     stackrep="$tb/report/dz_fw_replay-cortex-m7-stack.txt"
     step=$(awk '/^stack bound .* from .*dz::fw::step\(.*S = float/ {print $3; exit}' "$stackrep")
     whole=$(awk '/^stack bound .* from void dz_reset_continue/ {print $3}' "$stackrep")
