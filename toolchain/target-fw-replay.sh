@@ -9,7 +9,8 @@
 # non-SELFTEST cycle, default 480000 = the 1 ms cycle budget at 480 MHz; 0 = report only) and
 # SELFTEST_BUDGET (default 480000 = the 1 ms cycle budget) fail the run when exceeded.
 # Needs DZFW_REPLAY (default build/host-release/sim/dzfw-replay) and TARGET_BUILD (default
-# build/cortex-m7).
+# build/cortex-m7). The float-only Cortex-M4F image: TARGET_BUILD=build/cortex-m4f
+# QEMU_MACHINE=mps2-an386 BUDGET=0 (its instruction counts are not the M7's budget).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scene=${1:-ci}
@@ -29,7 +30,7 @@ fi
 "$DZFW_REPLAY" run "$work/replay.dzfr" --out "$work/host.dzfo"
 t1=$SECONDS
 # QEMU's semihosting paths are relative to its working directory.
-(cd "$work" && timeout "${QEMU_TIMEOUT:-3000}" qemu-system-arm -M mps2-an500 -nographic -icount shift=0 \
+(cd "$work" && timeout "${QEMU_TIMEOUT:-3000}" qemu-system-arm -M "${QEMU_MACHINE:-mps2-an500}" -nographic -icount shift=0 \
    -semihosting-config enable=on,target=native -kernel "$image" -append "replay.dzfr target.dzfo") || true
 t2=$SECONDS
 "$DZFW_REPLAY" compare "$work/replay.dzfr" "$work/target.dzfo" --budget "${BUDGET:-480000}" \

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Command 2: set up a fresh Debian machine, build the cortex-m7 target images, then build and run
+# Command 2: set up a fresh Debian machine, build the cortex-m7 and cortex-m4f target images, then build and run
 # every test under both host presets:
 # host-release (g++, Release, warnings as errors) and host-asan (clang++, ASan + UBSan). Stops at
 # the first failure. Prints the wall time of every phase ("test.sh: <preset> <phase>: N s").
@@ -34,6 +34,10 @@ run_ctest() {
 # `target` of both host presets runs them (bsp self-test, small vector set, evidence).
 phase "cortex-m7 configure" cmake --preset cortex-m7
 phase "cortex-m7 build" cmake --build --preset cortex-m7 -j"$jobs"
+# The float-only proof of the firmware image on the Cortex-M4F (no double unit): the evidence
+# step fails the build if a double operation is linked; ctest target_fw_replay_m4f replays it.
+phase "cortex-m4f configure" cmake --preset cortex-m4f
+phase "cortex-m4f build" cmake --build --preset cortex-m4f -j"$jobs"
 for preset in host-release host-asan; do
   phase "$preset configure" cmake --preset "$preset"
   phase "$preset build" cmake --build --preset "$preset" -j"$jobs"

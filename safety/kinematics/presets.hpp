@@ -1,5 +1,5 @@
 // Robot presets, reproducing the manufacturers' tables copied in docs/kinematics.md exactly.
-// Tables are double constants cast once to S; angles in rad, lengths in m.
+// Tables are double constants narrowed to S at compile time; angles in rad, lengths in m.
 #pragma once
 #include "safety/kinematics/dh_chain.hpp"
 
@@ -28,14 +28,18 @@ inline constexpr double kDeg = kPi / 180.0;
 // under-estimating the deceleration capability is the safe direction. (Comau: 0.28 s in the paper.)
 inline constexpr double kAssumedStopTime = 1.0;
 
-struct Table {
+// One robot's table in S. The tables below are written in double; TableOf<float> is narrowed
+// from them by the compiler (narrow, constexpr).
+template <class S>
+struct TableOf {
   DhConvention conv;
   std::size_t n;
-  double d[kMaxJoints], a[kMaxJoints], alpha[kMaxJoints], theta[kMaxJoints];
+  S d[kMaxJoints], a[kMaxJoints], alpha[kMaxJoints], theta[kMaxJoints];
   bool has_flange;
-  double flange_d;
-  double q_min[kMaxJoints], q_max[kMaxJoints], qd_max[kMaxJoints], qdd_max[kMaxJoints];
+  S flange_d;
+  S q_min[kMaxJoints], q_max[kMaxJoints], qd_max[kMaxJoints], qdd_max[kMaxJoints];
 };
+using Table = TableOf<double>;
 
 inline constexpr double kT = kAssumedStopTime;
 inline constexpr double kUr5eQd = 3.1416;
@@ -106,13 +110,41 @@ inline constexpr Table kIiwa{
     {1.4834, 1.4834, 1.7452, 1.3089, 2.2688, 2.356, 2.356},
     {1.4834 / kT, 1.4834 / kT, 1.7452 / kT, 1.3089 / kT, 2.2688 / kT, 2.356 / kT, 2.356 / kT}};
 
-inline const Table* table_of(Preset p) {
+// The tables in S, narrowed by the compiler (constexpr): a float target stores float constants
+// and converts nothing from double at run time (the M4F has no double unit).
+template <class S>
+constexpr TableOf<S> narrow(const Table& t) {
+  TableOf<S> o{t.conv, t.n, {}, {}, {}, {}, t.has_flange, S(t.flange_d), {}, {}, {}, {}};
+  for (std::size_t i = 0; i < kMaxJoints; ++i) {  // bound: kMaxJoints
+    o.d[i] = S(t.d[i]);
+    o.a[i] = S(t.a[i]);
+    o.alpha[i] = S(t.alpha[i]);
+    o.theta[i] = S(t.theta[i]);
+    o.q_min[i] = S(t.q_min[i]);
+    o.q_max[i] = S(t.q_max[i]);
+    o.qd_max[i] = S(t.qd_max[i]);
+    o.qdd_max[i] = S(t.qdd_max[i]);
+  }
+  return o;
+}
+
+template <class S>
+struct Tables {
+  static constexpr TableOf<S> comau = narrow<S>(kComau);
+  static constexpr TableOf<S> ur5e = narrow<S>(kUr5e);
+  static constexpr TableOf<S> ur10e = narrow<S>(kUr10e);
+  static constexpr TableOf<S> panda = narrow<S>(kPanda);
+  static constexpr TableOf<S> iiwa = narrow<S>(kIiwa);
+};
+
+template <class S>
+inline const TableOf<S>* table_of(Preset p) {
   switch (p) {
-    case Preset::ComauSmartSix: return &kComau;
-    case Preset::Ur5e: return &kUr5e;
-    case Preset::Ur10e: return &kUr10e;
-    case Preset::FrankaPanda: return &kPanda;
-    case Preset::KukaIiwa14: return &kIiwa;
+    case Preset::ComauSmartSix: return &Tables<S>::comau;
+    case Preset::Ur5e: return &Tables<S>::ur5e;
+    case Preset::Ur10e: return &Tables<S>::ur10e;
+    case Preset::FrankaPanda: return &Tables<S>::panda;
+    case Preset::KukaIiwa14: return &Tables<S>::iiwa;
   }
   return nullptr;
 }
@@ -157,24 +189,24 @@ inline bool preset_from_name(const char* name, Preset& out) {
 // Fills `out` with the preset (clearance 0 on every link). InvalidArgument for an unknown value.
 template <class S>
 Status make_preset(Preset p, DhChain<S, kMaxJoints>& out) {
-  const preset_detail::Table* t = preset_detail::table_of(p);
+  const preset_detail::TableOf<S>* t = preset_detail::table_of<S>(p);
   if (t == nullptr) return Status::InvalidArgument;
   DhChain<S, kMaxJoints> c;
   c.convention = t->conv;
   c.n_joints = t->n;
   for (std::size_t i = 0; i < kMaxJoints; ++i) {  // bound: kMaxJoints
-    c.row[i].d = S(t->d[i]);
-    c.row[i].a = S(t->a[i]);
-    c.row[i].alpha = S(t->alpha[i]);
-    c.row[i].theta_offset = S(t->theta[i]);
-    c.q_min[i] = S(t->q_min[i]);
-    c.q_max[i] = S(t->q_max[i]);
-    c.qd_max[i] = S(t->qd_max[i]);
-    c.qdd_max[i] = S(t->qdd_max[i]);
+    c.row[i].d = t->d[i];
+    c.row[i].a = t->a[i];
+    c.row[i].alpha = t->alpha[i];
+    c.row[i].theta_offset = t->theta[i];
+    c.q_min[i] = t->q_min[i];
+    c.q_max[i] = t->q_max[i];
+    c.qd_max[i] = t->qd_max[i];
+    c.qdd_max[i] = t->qdd_max[i];
   }
   c.has_flange = t->has_flange;
   c.flange = DhRow<S>{};
-  c.flange.d = S(t->flange_d);
+  c.flange.d = t->flange_d;
   for (std::size_t i = 0; i < kMaxJoints + 1; ++i) c.clearance[i] = S(0);  // bound: kMaxJoints + 1
   const Status st = c.validate();
   if (st != Status::Ok) return st;

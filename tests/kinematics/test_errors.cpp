@@ -205,6 +205,31 @@ TEST(KinematicsPresets, LimitTablesMatchRobotsMd) {
   }
 }
 
+// The float tables are narrowed by the compiler (preset_detail::Tables<S>): every field equals
+// the double table narrowed at run time, bit for bit.
+TEST(KinematicsPresets, FloatTablesAreTheDoubleTablesNarrowed) {
+  for (Preset p : kAllPresets) {
+    DhChain<double, kMaxJoints> d;
+    DhChain<float, kMaxJoints> f;
+    ASSERT_EQ(make_preset(p, d), Status::Ok);
+    ASSERT_EQ(make_preset(p, f), Status::Ok);
+    EXPECT_EQ(f.convention, d.convention);
+    EXPECT_EQ(f.n_joints, d.n_joints);
+    EXPECT_EQ(f.has_flange, d.has_flange);
+    EXPECT_EQ(f.flange.d, float(d.flange.d));
+    for (std::size_t i = 0; i < kMaxJoints; ++i) {
+      EXPECT_EQ(f.row[i].d, float(d.row[i].d));
+      EXPECT_EQ(f.row[i].a, float(d.row[i].a));
+      EXPECT_EQ(f.row[i].alpha, float(d.row[i].alpha));
+      EXPECT_EQ(f.row[i].theta_offset, float(d.row[i].theta_offset));
+      EXPECT_EQ(f.q_min[i], float(d.q_min[i]));
+      EXPECT_EQ(f.q_max[i], float(d.q_max[i]));
+      EXPECT_EQ(f.qd_max[i], float(d.qd_max[i]));
+      EXPECT_EQ(f.qdd_max[i], float(d.qdd_max[i]));
+    }
+  }
+}
+
 TEST(KinematicsLinks, ZeroLengthLinksAreKept) {
   const Chain c = preset(Preset::ComauSmartSix);
   std::mt19937_64 rng(5);

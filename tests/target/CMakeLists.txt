@@ -20,3 +20,11 @@ dz_set_test(target_evidence TIMEOUT 300)
 add_test(NAME target_fw_replay COMMAND bash ${script} fwreplay ${DZ_TARGET_BUILD_DIR} $<TARGET_FILE:dzfw-replay>
                                        ${CMAKE_CURRENT_BINARY_DIR}/fwreplay)
 dz_set_test(target_fw_replay TIMEOUT 120)
+# The same firmware on the float-only Cortex-M4F (preset cortex-m4f, built by toolchain/test.sh;
+# QEMU mps2-an386): its image links no double operation (the evidence step), and over the ci
+# replay every output is bit-identical to the host float build. Instruction counts are reported,
+# not budgeted (the M4F is not the product target). About 3 s.
+set(DZ_TARGET_M4F_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/cortex-m4f CACHE PATH "cortex-m4f preset build directory")
+add_test(NAME target_fw_replay_m4f COMMAND bash ${script} fwreplay-m4f ${DZ_TARGET_M4F_BUILD_DIR} $<TARGET_FILE:dzfw-replay>
+                                           ${CMAKE_CURRENT_BINARY_DIR}/fwreplay-m4f)
+dz_set_test(target_fw_replay_m4f TIMEOUT 120)

@@ -16,6 +16,8 @@
 #             budget of 480 000 instructions; the static stack
 #             bound of step() covers the measured mark; one flipped bit is refused (exit 2) by the
 #             host and by the image
+#   fwreplay-m4f  (TARGET_BUILD is build/cortex-m4f) the float-only M4F image: no soft-double
+#             helper linked, and the ci replay bit-identical to the host float build
 set -euo pipefail
 case_=$1 tb=$2 dz=$3 work=$4
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -123,6 +125,13 @@ case "$case_" in
     else
       echo "corrupted replay not refused: host exit $hrc ($hout), target exit $trc ($tout)"; fail=1
     fi
+    ;;
+  fwreplay-m4f)
+    [ -f "$img/dz_fw_replay.elf" ] || { echo "dz_fw_replay.elf missing in $img (cmake --build --preset cortex-m4f)" >&2; exit 1; }
+    grep -q "soft-double helpers in dz_fw_replay (cortex-m4f): none" "$tb/report/dz_fw_replay-cortex-m4f-double.txt" ||
+      { echo "the M4F firmware image is not float-only"; fail=1; }
+    QEMU_MACHINE=mps2-an386 BUDGET=0 SELFTEST_BUDGET=0 DZFW_REPLAY="$dz" TARGET_BUILD="$tb" \
+      bash "$root/toolchain/target-fw-replay.sh" ci "$work" || fail=1
     ;;
   *) echo "unknown case $case_" >&2; exit 2 ;;
 esac
