@@ -22,9 +22,45 @@ inline bool is_finite(S x) {
   return std::isfinite(x);
 }
 
+// x * 0 is +-0 for every finite x and NaN for +-inf and NaN, and a sum of +-0 is +-0 (no
+// overflow is possible), so the sum below is 0 exactly when every component is finite. One
+// comparison, no branch per component (the core checks vectors on every hot path). Needs IEEE
+// arithmetic (no -ffast-math / -ffinite-math-only, which the build never uses).
+template <class S>
+inline S finite_probe(S x) {
+  return x * S(0);
+}
+template <class S>
+inline S finite_probe(const Vec3<S>& v) {
+  return v.x() * S(0) + v.y() * S(0) + v.z() * S(0);
+}
 template <class S>
 inline bool is_finite(const Vec3<S>& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+  return finite_probe(v) == S(0);
+}
+// Every argument finite (scalars and Vec3s): one comparison for all of them.
+template <class S, class... T>
+inline bool all_finite(const T&... v) {
+  return (S(0) + ... + finite_probe<S>(v)) == S(0);
+}
+
+// std::fmin / std::fmax without the library call (glibc's x86-64 fmin is an out-of-line
+// function; the core calls them on every hot path). The same rule: a NaN argument is ignored,
+// NaN only if both are; for ordered arguments b < a ? b : a (fmax: b > a ? b : a), the same
+// value as the library (CoreProbes.*). Of two equal arguments the first is returned, as glibc's
+// x86-64 call does for +0 and -0 (C leaves that sign open; vminnm on the Cortex-M answers -0):
+// host and target now agree on it, and the core never depends on the sign of a zero min or max.
+template <class S>
+inline S min_num(S a, S b) {
+  if (b != b) return a;
+  if (a != a) return b;
+  return b < a ? b : a;
+}
+template <class S>
+inline S max_num(S a, S b) {
+  if (b != b) return a;
+  if (a != a) return b;
+  return b > a ? b : a;
 }
 
 // Machine epsilon of the scalar, as a named helper so numerics read like the review.

@@ -26,7 +26,7 @@ struct DangerZone {
   BoundingSphere<S> bounding_sphere() const {
     const Vec3<S> c = center();
     const S h = S(0.5) * (o_b - o_a).norm();
-    return {c, h + std::fmax(R_a, R_b)};
+    return {c, h + max_num(R_a, R_b)};
   }
   // True if one end ball contains the other (|R_a - R_b| >= L): eq. (13) does not apply.
   bool one_ball_contains_other() const { return std::fabs(R_a - R_b) >= (o_b - o_a).norm(); }

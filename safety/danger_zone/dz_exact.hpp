@@ -36,11 +36,11 @@ struct ExactDz {
   S L{0};                        // |o_b - o_a|
 
   Vec3<S> o(S s) const { return o_a + s * (o_b - o_a); }                        // eq. 11
-  S R(S s) const { return std::sqrt(std::fmax(S(0), A + (S(2) * B + C * s) * s)); }  // eq. 12
-  S R_a() const { return std::sqrt(std::fmax(S(0), A)); }
-  S R_b() const { return std::sqrt(std::fmax(S(0), A + S(2) * B + C)); }
+  S R(S s) const { return std::sqrt(max_num(S(0), A + (S(2) * B + C * s) * s)); }  // eq. 12
+  S R_a() const { return std::sqrt(max_num(S(0), A)); }
+  S R_b() const { return std::sqrt(max_num(S(0), A + S(2) * B + C)); }
   // Lipschitz constant of s -> |x - o_s| - R_s (|d/ds|x - o_s|| <= L, |dR/ds| <= sqrt(C)).
-  S lipschitz() const { return L + std::sqrt(std::fmax(S(0), C)); }
+  S lipschitz() const { return L + std::sqrt(max_num(S(0), C)); }
 
   // Eq. (13) is valid for all s iff max |dR/ds| = sqrt(C) < L; otherwise f below is convex in s
   // and DZ = B(o_a,R_a) U B(o_b,R_b).
@@ -49,7 +49,7 @@ struct ExactDz {
   void envelope(S s, S& x, S& y) const {
     const S rr = B + C * s;  // R_s dR_s/ds
     x = s * L - rr / L;
-    y = std::sqrt(std::fmax(S(0), A + (S(2) * B + C * s) * s - rr * rr / (L * L)));
+    y = std::sqrt(max_num(S(0), A + (S(2) * B + C * s) * s - rr * rr / (L * L)));
   }
   // F(x) = max_s R_s^2 - (x - sL)^2: squared radius of the cross-section at axial x (< 0: empty).
   // For every fixed s the term is -x^2 + affine(x), so F(x) + x^2 is convex (docs, section c).
@@ -120,27 +120,27 @@ inline Status exact_dz_distance(const ExactDz<S>& z, const Vec3<S>& x, DzDistanc
   const S hs = h / S(kDzDistanceRefine);
   for (std::size_t i = 0; i < kDzDistanceCells; ++i) {  // bound: kDzDistanceCells
     const S lb = S(0.5) * (node[i] + node[i + 1] - lip * h);
-    if (!(lb < upper)) { lower = std::fmin(lower, lb); continue; }
+    if (!(lb < upper)) { lower = min_num(lower, lb); continue; }
     S left = node[i];
     for (std::size_t j = 1; j <= kDzDistanceRefine; ++j) {  // bound: kDzDistanceRefine
       const S s = S(i) * h + S(j) * hs;
       const S right = j == kDzDistanceRefine ? node[i + 1] : g(s);
       if (right < upper) { upper = right; best_s = s; }
-      lower = std::fmin(lower, S(0.5) * (left + right - lip * hs));
+      lower = min_num(lower, S(0.5) * (left + right - lip * hs));
       left = right;
     }
   }
   // Golden-section polish around the best node (only tightens upper).
-  S lo = std::fmax(S(0), best_s - hs), hi = std::fmin(S(1), best_s + hs);
+  S lo = max_num(S(0), best_s - hs), hi = min_num(S(1), best_s + hs);
   const S gr = S(0.6180339887498949);
   for (std::size_t k = 0; k < kDzGoldenSteps; ++k) {  // bound: kDzGoldenSteps
     const S m1 = hi - gr * (hi - lo), m2 = lo + gr * (hi - lo);
     const S g1 = g(m1), g2 = g(m2);
-    upper = std::fmin(upper, std::fmin(g1, g2));
+    upper = min_num(upper, min_num(g1, g2));
     if (g1 < g2) hi = m2; else lo = m1;
   }
   if (!is_finite(upper) || !is_finite(lower)) return Status::NonFinite;
-  out.lower = std::fmin(lower, upper);
+  out.lower = min_num(lower, upper);
   out.upper = upper;
   return Status::Ok;
 }

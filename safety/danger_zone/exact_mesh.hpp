@@ -64,7 +64,7 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
   Vec3<S> n = Vec3<S>::UnitZ();
   if (e.L <= S(16) * eps<S>() * scale) {
     // L = 0 (or a rounding residue): B(o_s,R_s) is inside B(o_a, max(R_a,R_b) + L).
-    const S r = std::fmax(e.R_a(), e.R_b()) + e.L;
+    const S r = max_num(e.R_a(), e.R_b()) + e.L;
     e.o_b = e.o_a;
     e.A = r * r;
     e.B = e.C = e.L = S(0);
@@ -104,7 +104,7 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
   } else {                        // DZ = B_a U B_b, crease on the intersection circle
     xj_a = xj_b = (Ra * Ra - Rb * Rb + L * L) / (S(2) * L);
   }
-  auto clamp1 = [](S v) { return std::fmax(S(-1), std::fmin(S(1), v)); };
+  auto clamp1 = [](S v) { return max_num(S(-1), min_num(S(1), v)); };
   const S psi_a = r_a > S(0) ? std::acos(clamp1((c_a - xj_a) / r_a)) : S(0);
   const S psi_b = r_b > S(0) ? std::acos(clamp1((xj_b - c_b) / r_b)) : S(0);
   const S ring_den = S(N1) - S(0.3);  // first ring at 0.7 of a step: shorter pole chord
@@ -118,18 +118,18 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
     if (env) e.envelope(S(j + 1) / S(N2 + 1), xe, y);  // eq. 13
     x[N1 + j] = xe;
   }
-  const S x_min = std::fmin(-Ra, L - Rb), x_max = std::fmax(Ra, L + Rb);
-  x[0] = std::fmax(x[0], x_min);
-  for (std::size_t m = 1; m < kRings; ++m) x[m] = std::fmax(x[m], x[m - 1]);  // bound: kRings
-  x[kRings - 1] = std::fmin(x[kRings - 1], x_max);
-  for (std::size_t m = 0; m + 1 < kRings; ++m) x[m] = std::fmin(x[m], x[kRings - 1]);  // bound: kRings
+  const S x_min = min_num(-Ra, L - Rb), x_max = max_num(Ra, L + Rb);
+  x[0] = max_num(x[0], x_min);
+  for (std::size_t m = 1; m < kRings; ++m) x[m] = max_num(x[m], x[m - 1]);  // bound: kRings
+  x[kRings - 1] = min_num(x[kRings - 1], x_max);
+  for (std::size_t m = 0; m + 1 < kRings; ++m) x[m] = min_num(x[m], x[kRings - 1]);  // bound: kRings
 
   // Chordal bound (docs/geometry.md, section c), per chain. Cap chains (pole .. junction ring):
   // F'' >= -2 there, so beta_cap >= (longest chord)^2 / 4 (interior chords from the un-inflated
   // profile, which bounds the inflated one; pole chords from a closed form). Mantle segments
   // (eq. 13 valid): sqrt(F) is convex in x there, chords lie outside, no inflation needed.
   S s_star;
-  for (std::size_t m = 0; m < kRings; ++m) F[m] = std::fmax(S(0), e.profile_sq(x[m], s_star));  // bound: kRings
+  for (std::size_t m = 0; m < kRings; ++m) F[m] = max_num(S(0), e.profile_sq(x[m], s_star));  // bound: kRings
   auto chord_beta = [&](std::size_t m) {  // segment m -> m + 1
     const S dx = x[m + 1] - x[m], dy = std::sqrt(F[m + 1]) - std::sqrt(F[m]);
     return S(0.25) * (dx * dx + dy * dy);
@@ -141,17 +141,17 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
   S beta_a = pole_beta(x[0] - x_min + pos_eps, F[0]);
   S beta_b = pole_beta(x_max - x[kRings - 1] + pos_eps, F[kRings - 1]);
   for (std::size_t k = 0; k + 1 < N1; ++k) {  // bound: N1 - 1 segments per cap
-    beta_a = std::fmax(beta_a, chord_beta(k));
-    beta_b = std::fmax(beta_b, chord_beta(kRings - 2 - k));
+    beta_a = max_num(beta_a, chord_beta(k));
+    beta_b = max_num(beta_b, chord_beta(kRings - 2 - k));
   }
   if (!env) {  // crease / containment: the mantle rings sit on the cap chains' junction
-    beta_a = beta_b = std::fmax(beta_a, beta_b);
+    beta_a = beta_b = max_num(beta_a, beta_b);
   }
   const S sc = L + Ra + Rb;
   const S beta_r = S(32) * eps<S>() * sc * sc;  // rounding of F
   beta_a += beta_r;
   beta_b += beta_r;
-  beta_ = std::fmax(beta_a, beta_b);
+  beta_ = max_num(beta_a, beta_b);
 
   const S crot = std::cos(kPi<S> / S(N3));
   Vec3<S> radial[N3];
@@ -159,13 +159,13 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
     const S th = S(2) * kPi<S> * S(j) / S(N3);
     radial[j] = std::cos(th) * f.s + std::sin(th) * f.t;
   }
-  const S xpa = std::fmin(-std::sqrt(Ra * Ra + beta_a), L - std::sqrt(Rb * Rb + beta_a)) - pos_eps;
-  const S xpb = std::fmax(std::sqrt(Ra * Ra + beta_b), L + std::sqrt(Rb * Rb + beta_b)) + pos_eps;
+  const S xpa = min_num(-std::sqrt(Ra * Ra + beta_a), L - std::sqrt(Rb * Rb + beta_a)) - pos_eps;
+  const S xpb = max_num(std::sqrt(Ra * Ra + beta_b), L + std::sqrt(Rb * Rb + beta_b)) + pos_eps;
   vertex[0] = e.o_a + xpa * n;
   vertex[kVertices - 1] = e.o_a + xpb * n;
   // Distance bound of a pole: to the nearer end ball.
-  S out = std::fmin(std::fabs(xpa) - Ra, std::fabs(xpa - L) - Rb);
-  out = std::fmax(out, std::fmin(std::fabs(xpb) - Ra, std::fabs(xpb - L) - Rb));
+  S out = min_num(std::fabs(xpa) - Ra, std::fabs(xpa - L) - Rb);
+  out = max_num(out, min_num(std::fabs(xpb) - Ra, std::fabs(xpb - L) - Rb));
   for (std::size_t m = 0; m < kRings; ++m) {  // bound: kRings
     const S b = m < N1 ? beta_a : (m >= N1 + N2 ? beta_b : (env ? beta_r : beta_a));
     const S Y = std::sqrt(F[m] + b) / crot + pos_eps;
@@ -173,7 +173,7 @@ Status ExactMesh<S, N1, N2, N3>::build(const DangerZone<S>& z, const LinkState<S
     // Distance of this ring to the ball of its maximiser s*: sqrt((x - s*L)^2 + Y^2) - R_{s*}.
     e.profile_sq(x[m], s_star);
     const S dxs = x[m] - s_star * L;
-    out = std::fmax(out, std::sqrt(dxs * dxs + Y * Y) - e.R(s_star));
+    out = max_num(out, std::sqrt(dxs * dxs + Y * Y) - e.R(s_star));
   }
   outward_ = out + pos_eps;
   for (std::size_t i = 0; i < kVertices; ++i)  // bound: kVertices

@@ -89,7 +89,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   if (L <= S(16) * eps<S>() * scale) {
     // L = 0 (zero-length link or rounding residue): one ball around the midpoint holds both.
     ca = cb = S(0.5) * (z.o_a + z.o_b);
-    Ra = Rb = std::fmax(z.R_a, z.R_b) + S(0.5) * L;
+    Ra = Rb = max_num(z.R_a, z.R_b) + S(0.5) * L;
     extra = L;  // a point of that ball is within L of the bigger end ball
   } else {
     n = axis / L;
@@ -103,7 +103,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   }
   const LocalFrame<S> f = local_frame(n);
   const S half_pi = S(0.5) * kPi<S>;
-  const S phi = core_asin(std::fmax(S(-1), std::fmin(S(1), sin_phi)));
+  const S phi = core_asin(max_num(S(-1), min_num(S(1), sin_phi)));
   const S dlat_a = (phi + half_pi) / S(Rings);
   const S dlat_b = (half_pi - phi) / S(Rings);
   const S dlon = S(2) * kPi<S> / S(Sectors);
@@ -118,7 +118,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   // inscribed, convex polytope of it, and it contains the original cone (docs section 3).
   // Exactly the centres when R_a = R_b = 0.
   const bool any_r = Ra > S(0) || Rb > S(0);
-  const S infl = any_r ? std::fmax((rho_a_ - S(1)) * Ra, (rho_b_ - S(1)) * Rb) * (S(1) + ulps) +
+  const S infl = any_r ? max_num((rho_a_ - S(1)) * Ra, (rho_b_ - S(1)) * Rb) * (S(1) + ulps) +
                              ulps * scale
                        : S(0);
   const S ra = Ra + infl;
@@ -146,7 +146,7 @@ Status SampledHull<S, Rings, Sectors>::build(const DangerZone<S>& z) {
   center_ = S(0.5) * (z.o_a + z.o_b);
   S rmax = S(0);
   for (std::size_t i = 0; i < kVertices; ++i) {  // bound: kVertices
-    rmax = std::fmax(rmax, (vertex[i] - center_).norm());
+    rmax = max_num(rmax, (vertex[i] - center_).norm());
   }
   bsphere_ = {center_, rmax * (S(1) + ulps)};
   outward_ = infl + extra + (any_r ? ulps * scale : S(0));  // R = 0: vertices are o_a, o_b

@@ -121,7 +121,7 @@ struct Triangle {
   BoundingSphere<S> bounding_sphere() const {
     const Vec3<S> c = center();
     S r = S(0);
-    for (std::size_t i = 0; i < 3; ++i) r = std::fmax(r, (v[i] - c).norm());
+    for (std::size_t i = 0; i < 3; ++i) r = max_num(r, (v[i] - c).norm());
     return {c, r};
   }
   Status validate() const {
@@ -152,7 +152,7 @@ struct ConvexPolytope {
   BoundingSphere<S> bounding_sphere() const {
     const Vec3<S> c = center();
     S r = S(0);
-    for (std::size_t i = 0; i < n; ++i) r = std::fmax(r, (v[i] - c).norm());
+    for (std::size_t i = 0; i < n; ++i) r = max_num(r, (v[i] - c).norm());
     return {c, r};
   }
   Status validate() const {

@@ -22,7 +22,7 @@ struct DhRow {
   S alpha{0};
   S theta_offset{0};
   bool is_finite_row() const {
-    return is_finite(d) && is_finite(a) && is_finite(alpha) && is_finite(theta_offset);
+    return all_finite<S>(d, a, alpha, theta_offset);
   }
 };
 
@@ -71,8 +71,8 @@ struct DhChain {
     if (convention != DhConvention::Standard && convention != DhConvention::Modified)
       return Status::InvalidArgument;
     for (std::size_t i = 0; i < n_joints; ++i) {  // bound: N
-      if (!row[i].is_finite_row() || !is_finite(q_min[i]) || !is_finite(q_max[i]) ||
-          !is_finite(qd_max[i]) || !is_finite(qdd_max[i]))
+      if (!all_finite<S>(row[i].d, row[i].a, row[i].alpha, row[i].theta_offset, q_min[i], q_max[i],
+                         qd_max[i], qdd_max[i]))
         return Status::NonFinite;
     }
     if (has_flange && !flange.is_finite_row()) return Status::NonFinite;

@@ -116,7 +116,7 @@ inline Status make_braking_law(const BrakingPolicy<S>& policy, const S* qd_n, st
     if (n < 1 || n > policy.n_joints) return Status::InvalidArgument;
     S m = S(0);
     for (std::size_t i = 0; i < n; ++i) {  // bound: kMaxJoints
-      m = std::fmax(m, std::fabs(qd_n[i]) / policy.qdd_max[i]);  // eq. 14
+      m = max_num(m, std::fabs(qd_n[i]) / policy.qdd_max[i]);  // eq. 14
     }
     if (!is_finite(m)) return Status::NonFinite;  // overflow of |qd| / qdd_max
     law.c0 = policy.Tr;  // reaction; the stopping time delta * m of eq. 14 is c1 delta

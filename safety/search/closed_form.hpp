@@ -51,12 +51,12 @@ inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObs
   for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
     (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.points[i], d2);
-    d = std::fmin(d, std::sqrt(d2));
+    d = min_num(d, std::sqrt(d2));
   }
   for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
     (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
-    d = std::fmin(d, std::fmax(S(0), std::sqrt(d2) - obs.spheres[i].r));
+    d = min_num(d, max_num(S(0), std::sqrt(d2) - obs.spheres[i].r));
   }
   return d;
 }
@@ -75,7 +75,7 @@ inline int nearest_obstacle(const LinkState<S>& link, const ClosedFormObstacles<
   for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
     (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
-    const S g = std::fmax(S(0), std::sqrt(d2) - obs.spheres[i].r);
+    const S g = max_num(S(0), std::sqrt(d2) - obs.spheres[i].r);
     if (g < best) { best = g; arg = int(obs.n_points + i); }
   }
   return arg;
@@ -141,14 +141,14 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
     const Status st = point_product_bound(link, obs.points[i], K);
     if (st != Status::Ok) return st;
     if (K < K_lo) { K_lo = K; limiting = int(i); }
-    K_hi = std::fmin(K_hi, K);
+    K_hi = min_num(K_hi, K);
   }
   for (std::size_t i = 0; i < obs.n_spheres; ++i) {  // bound: kMaxShapes
     S lo = S(0), hi = S(0);
     const Status st = sphere_product_bound(link, obs.spheres[i], lo, hi, K_stop);
     if (st != Status::Ok) return st;
     if (lo < K_lo) { K_lo = lo; limiting = int(obs.n_points + i); }
-    K_hi = std::fmin(K_hi, hi);
+    K_hi = min_num(K_hi, hi);
   }
   // K_lo = 0 (contact with one obstacle within contact_tolerance, or K_stop = 0) gives delta_lo = 0
   // below; a contact also has K_hi = 0, hence delta_hi = 0.
@@ -192,10 +192,10 @@ inline ClosedFormResult<S> closed_form_delta(const LinkState<S>* links, std::siz
     }
     r.per_link_delta[i] = lo;
     if (lo < best_lo) { best_lo = lo; r.limiting_link = int(i); r.limiting_obstacle = lim; }
-    best_hi = std::fmin(best_hi, hi);
+    best_hi = min_num(best_hi, hi);
   }
   r.delta = best_lo;
-  r.delta_upper = std::fmax(best_hi, best_lo);
+  r.delta_upper = max_num(best_hi, best_lo);
   r.status = Status::Ok;
   return r;
 }

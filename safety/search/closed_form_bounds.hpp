@@ -165,7 +165,7 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   if (!(std::sqrt(d2) > sph.r + contact_tolerance<S>())) { K_lo = S(0); K_hi = S(0); return Status::Ok; }
   if (K_stop >= S(0) && is_finite(K_stop)) {  // far sphere: K > K_stop without the pieces
     const S gap = std::sqrt(d2) - sph.r;
-    const S vmax = std::fmax(link.v_a.norm(), link.v_b.norm());
+    const S vmax = max_num(link.v_a.norm(), link.v_b.norm());
     if (gap > K_stop * vmax * S(1.001) + S(1e-4)) {
       K_lo = K_stop;
       K_hi = cf_detail::inf<S>();
@@ -183,7 +183,7 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
   // Conservative minimum of A / Bbar on [s0, s1], Bbar = Q + rho * chord(|v_s|) >= B (convexity).
   auto piece = [&](S s0, S s1, S& s_arg) {
     const S n0 = vnorm(s0), n1 = vnorm(s1);
-    const S pad = S(8) * eps<S>() * std::fmax(n0, n1);  // absorbs rounding of the chord ends
+    const S pad = S(8) * eps<S>() * max_num(n0, n1);  // absorbs rounding of the chord ends
     const S m0 = n0 + pad;
     const S l1 = (n1 + pad - m0) / (s1 - s0);
     Quadratic<S> Bbar = Q;
@@ -212,7 +212,7 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
     if (is_finite(p_val[n])) {
       const S t = true_ratio(s_arg);
       if (std::isnan(t)) return Status::NonFinite;
-      hi_best = std::fmin(hi_best, t);
+      hi_best = min_num(hi_best, t);
     }
     ++n;
   }
@@ -232,19 +232,19 @@ inline Status sphere_product_bound(const LinkState<S>& link, const Sphere<S>& sp
     const S va = piece(p_lo[w], mid, sa);
     const S vb = piece(mid, p_hi[w], sb);
     if (std::isnan(va) || std::isnan(vb)) return Status::NonFinite;
-    p_lo[n] = mid; p_hi[n] = p_hi[w]; p_val[n] = std::fmax(vb, p_val[w]);
-    p_hi[w] = mid; p_val[w] = std::fmax(va, p_val[w]);
+    p_lo[n] = mid; p_hi[n] = p_hi[w]; p_val[n] = max_num(vb, p_val[w]);
+    p_hi[w] = mid; p_val[w] = max_num(va, p_val[w]);
     ++n;
     const S ta = is_finite(va) ? true_ratio(sa) : cf_detail::inf<S>();
     const S tb = is_finite(vb) ? true_ratio(sb) : cf_detail::inf<S>();
     if (std::isnan(ta) || std::isnan(tb)) return Status::NonFinite;
-    hi_best = std::fmin(hi_best, std::fmin(ta, tb));
+    hi_best = min_num(hi_best, min_num(ta, tb));
   }
   S lo_best = cf_detail::inf<S>();
-  for (std::size_t j = 0; j < n; ++j) lo_best = std::fmin(lo_best, p_val[j]);  // bound: kMaxSpherePieces
+  for (std::size_t j = 0; j < n; ++j) lo_best = min_num(lo_best, p_val[j]);  // bound: kMaxSpherePieces
   if (std::isnan(lo_best) || std::isnan(hi_best)) return Status::NonFinite;
   K_lo = lo_best;
-  K_hi = std::fmax(hi_best, lo_best);
+  K_hi = max_num(hi_best, lo_best);
   return Status::Ok;
 }
 

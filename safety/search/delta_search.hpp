@@ -175,7 +175,7 @@ inline void certify_free(PairBounds<S>& pb, std::size_t j, S k, S lb) {
 // of certify_free, G (kfree - max(k, kcert)), rounded down.
 template <class S>
 inline S certified_distance(const FreeBound& f, S growth, S k) {
-  const S from = std::fmax(k, S(f.kcert));
+  const S from = max_num(k, S(f.kcert));
   const S d = growth * (S(f.kfree) - from) * (S(1) - S(64) * eps<S>());
   return d > S(0) && is_finite(d) ? d : S(0);
 }
@@ -370,7 +370,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         if constexpr (Zone::kCertified) {
           const S m = zone.broad_margin(set.cluster_bound(g));
           if (m > S(0)) {
-            noncand_lb = std::fmin(noncand_lb, m);
+            noncand_lb = min_num(noncand_lb, m);
             continue;
           }
         } else {
@@ -381,7 +381,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         if constexpr (Zone::kCertified) {
           const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
           if (m > S(0)) {  // same test as may_touch
-            noncand_lb = std::fmin(noncand_lb, m);
+            noncand_lb = min_num(noncand_lb, m);
             continue;
           }
         } else {
@@ -422,7 +422,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       if (!certified) return S(0);
       S b = noncand_lb - pb.slack;
       for (std::size_t c = 0; c < n_cand0 && b > S(0); ++c)  // bound: kMaxShapes
-        b = std::fmin(b, certified_distance(cur_kfree[cand[c]], pb.growth, k));
+        b = min_num(b, certified_distance(cur_kfree[cand[c]], pb.growth, k));
       return b > S(0) ? b : S(0);
     };
     int hit = -1;
@@ -524,7 +524,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
         // The link's certified free bounds (certified_distance) prune as well.
         if (cert_own && certified_distance(best_kfree[j], best_cert_growth, k) >= sep) continue;
-        sep = std::fmin(sep, zone.distance(set, j, calls));
+        sep = min_num(sep, zone.distance(set, j, calls));
       }
     }
   }

@@ -193,8 +193,7 @@ class ObstacleSet {
     if (!is_finite(touch_tol_)) return Status::NonFinite;
     for (std::size_t i = 0; i < n_; ++i) {  // bound: kMaxShapes
       const ObstacleShape<S>& s = shapes_[i];
-      if (!is_finite(s.a) || !is_finite(s.b) || !is_finite(s.c) || !is_finite(s.radius) ||
-          !is_finite(s.inflate) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
+      if (!all_finite<S>(s.a, s.b, s.c, s.radius, s.inflate, s.bound.c, s.bound.r))
         return Status::NonFinite;
       if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
       if (!(s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>()))  // NaN too
@@ -236,7 +235,7 @@ class ObstacleSet {
     if (!in_coordinate_domain(v0) || !in_coordinate_domain(v1) || !in_coordinate_domain(v2))
       return Status::OutOfRange;
     const Vec3<S> ctr = (v0 + v1 + v2) / S(3);
-    const S r = std::fmax((v0 - ctr).norm(), std::fmax((v1 - ctr).norm(), (v2 - ctr).norm()));
+    const S r = max_num((v0 - ctr).norm(), max_num((v1 - ctr).norm(), (v2 - ctr).norm()));
     s.bound = {ctr, r + s.inflate};
     return commit(s, index);
   }
@@ -255,7 +254,7 @@ class ObstacleSet {
     }
     ctr /= static_cast<S>(n);
     S r = S(0);
-    for (std::size_t i = 0; i < n; ++i) r = std::fmax(r, (v[i] - ctr).norm());  // bound: idem
+    for (std::size_t i = 0; i < n; ++i) r = max_num(r, (v[i] - ctr).norm());  // bound: idem
     if (!is_finite(ctr) || !is_finite(r)) return Status::NonFinite;
     s.first = static_cast<std::uint32_t>(n_vertices_);
     s.count = static_cast<std::uint32_t>(n);

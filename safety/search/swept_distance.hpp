@@ -63,8 +63,7 @@ inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
 template <class S>
 inline S round_cone_capsule_gap(const DangerZone<S>& z, const Vec3<S>& ca, const Vec3<S>& cb, S r) {
   using swept_detail::min_norm_minus_linear;
-  if (!is_finite(z.o_a) || !is_finite(z.o_b) || !is_finite(z.R_a) || !is_finite(z.R_b) ||
-      !is_finite(ca) || !is_finite(cb) || !is_finite(r))
+  if (!all_finite<S>(z.o_a, z.o_b, z.R_a, z.R_b, ca, cb, r))
     return -std::numeric_limits<S>::infinity();  // fail safe: collision (fmin would drop NaN)
   const Vec3<S> p = z.o_a - ca;
   const Vec3<S> a = z.o_b - z.o_a;
@@ -86,9 +85,9 @@ inline S round_cone_capsule_gap(const DangerZone<S>& z, const Vec3<S>& ca, const
     const S t = t_free < S(0) ? S(0) : (t_free > S(1) ? S(1) : t_free);
     f = (p + m.arg * a - t * b).norm() - c * m.arg;  // feasible point: an upper bound
     if (t_free < S(0))
-      f = std::fmin(f, min_norm_minus_linear(p, a, c).value);  // edge t = 0
+      f = min_num(f, min_norm_minus_linear(p, a, c).value);  // edge t = 0
     else if (t_free > S(1))
-      f = std::fmin(f, min_norm_minus_linear(Vec3<S>(p - b), a, c).value);  // edge t = 1
+      f = min_num(f, min_norm_minus_linear(Vec3<S>(p - b), a, c).value);  // edge t = 1
     else if (!(t_free == t_free))
       f = std::numeric_limits<S>::quiet_NaN();  // -> collision below
   }

@@ -45,8 +45,8 @@ template <class S>
 inline S round_cone_triangle_gap(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
                                  const Vec3<S>& v2, S rho) {
   S f = round_cone_capsule_gap(z, v0, v1, rho);  // the edges (-inf on non-finite input)
-  f = std::fmin(f, round_cone_capsule_gap(z, v1, v2, rho));
-  f = std::fmin(f, round_cone_capsule_gap(z, v2, v0, rho));
+  f = min_num(f, round_cone_capsule_gap(z, v1, v2, rho));
+  f = min_num(f, round_cone_capsule_gap(z, v2, v0, rho));
   const Vec3<S> N = (v1 - v0).cross(v2 - v0);
   const S nn = N.norm();
   if (!(nn > S(0))) return -std::numeric_limits<S>::infinity();  // precondition violated
@@ -58,14 +58,14 @@ inline S round_cone_triangle_gap(const DangerZone<S>& z, const Vec3<S>& v0, cons
   };
   const S sa = n.dot(z.o_a - v0);
   const S sb = n.dot(z.o_b - v0);
-  if (inside(z.o_a)) f = std::fmin(f, std::fabs(sa) - z.R_a - rho);  // l = 0
-  if (inside(z.o_b)) f = std::fmin(f, std::fabs(sb) - z.R_b - rho);  // l = 1
+  if (inside(z.o_a)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
+  if (inside(z.o_b)) f = min_num(f, std::fabs(sb) - z.R_b - rho);  // l = 1
   if ((sa <= S(0) && sb >= S(0)) || (sa >= S(0) && sb <= S(0))) {  // the axis meets the plane
     const S den = sa - sb;
     S l = den != S(0) ? sa / den : S(0);
     l = l < S(0) ? S(0) : (l > S(1) ? S(1) : l);
     if (inside(Vec3<S>(z.o_a + l * (z.o_b - z.o_a))))
-      f = std::fmin(f, -(z.R_a + l * (z.R_b - z.R_a)) - rho);
+      f = min_num(f, -(z.R_a + l * (z.R_b - z.R_a)) - rho);
   }
   return std::isnan(f) ? -std::numeric_limits<S>::infinity() : f;
 }

@@ -72,6 +72,10 @@ inline S point_segment_distance(const Vec3<S>& p, const Vec3<S>& a, const Vec3<S
 // distance exceeds the radii by a rounding slack (rounding can never hide a contact).
 // broad_margin: the gap beyond the rounding slack, d - (rho + r + 64 eps scale); > 0 proves
 // "no contact" (capsule_may_touch_sphere is !(margin > 0)); NaN/overflow -> -inf.
+// capsule_margin_finite: one test of m stands for the tests of d, scale and m. A non-finite d
+// (NaN or +inf: a norm is never -inf) or scale (NaN, or +-inf, which carries its sign into the
+// slack through rho + r) makes m NaN or infinite, and with both finite m can only overflow to
+// -inf: every case that answered -inf before answers -inf, and no other.
 template <class S>
 inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
                                const BoundingSphere<S>& s) {
@@ -80,8 +84,7 @@ inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
                   b.template lpNorm<Eigen::Infinity>() + s.c.template lpNorm<Eigen::Infinity>() +
                   rho + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
-  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
-  return m;
+  return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
 }
 // Same margin with the zone's part of the rounding scale precomputed:
 // zone_scale = 1 + |a|_inf + |b|_inf + rho (the slack is then rounded differently, still 64 eps).
@@ -91,8 +94,7 @@ inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone
   const S d = point_segment_distance(s.c, a, b);
   const S scale = zone_scale + s.c.template lpNorm<Eigen::Infinity>() + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
-  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
-  return m;
+  return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
 }
 template <class S>
 inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone_scale,
@@ -100,8 +102,7 @@ inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone
   const S d = point_segment_distance(s.c, a, b);
   const S scale = zone_scale + c_inf + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
-  if (!is_finite(d) || !is_finite(scale) || !(m == m)) return -std::numeric_limits<S>::infinity();
-  return m;
+  return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
 }
 template <class S>
 inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
@@ -243,14 +244,24 @@ inline bool zone_in_domain(const DangerZone<S>& z) {
 // the zone domain (callers treat every status but Ok as collision).
 // Same with |v_a|, |v_b| given (the caller's cached norms: bit-identical zone).
 template <class S>
-inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, DangerZone<S>& z) {
+inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, DangerZone<S>& z,
+                          S& oa_inf, S& ob_inf) {
   z.o_a = l.r_a + k * l.v_a;
   z.o_b = l.r_b + k * l.v_b;
   z.R_a = k * va_norm;
   z.R_b = k * vb_norm;
+  oa_inf = z.o_a.template lpNorm<Eigen::Infinity>();
+  ob_inf = z.o_b.template lpNorm<Eigen::Infinity>();
   const Status st = z.validate();
   if (st != Status::Ok) return st;
-  return (k >= S(0) && zone_in_domain(z)) ? Status::Ok : Status::OutOfRange;
+  const S lim = S(kMaxZoneExtent);  // zone_in_domain with the norms computed once
+  return (k >= S(0) && oa_inf + z.R_a <= lim && ob_inf + z.R_b <= lim) ? Status::Ok
+                                                                        : Status::OutOfRange;
+}
+template <class S>
+inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, DangerZone<S>& z) {
+  S oa_inf = S(0), ob_inf = S(0);
+  return scaled_zone(l, k, va_norm, vb_norm, z, oa_inf, ob_inf);
 }
 template <class S>
 inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
@@ -264,7 +275,7 @@ inline Status scaled_zone(const LinkState<S>& l, S k, DangerZone<S>& z) {
 // (Hausdorff), and the distance to any obstacle changes at most that fast. Rounded up.
 template <class S>
 inline S round_cone_growth(const LinkState<S>& l) {
-  const S g = S(2) * std::fmax(l.v_a.norm(), l.v_b.norm());
+  const S g = S(2) * max_num(l.v_a.norm(), l.v_b.norm());
   return g * (S(1) + S(16) * eps<S>());
 }
 
@@ -298,10 +309,10 @@ struct AnalyticZone {
       v_norm[0] = l.v_a.norm();
       v_norm[1] = l.v_b.norm();
     }
-    const Status st = search_detail::scaled_zone(l, k, v_norm[0], v_norm[1], z);
-    rho = std::fmax(z.R_a, z.R_b);
-    broad_scale = S(1) + z.o_a.template lpNorm<Eigen::Infinity>() +
-                  z.o_b.template lpNorm<Eigen::Infinity>() + rho;
+    S oa_inf = S(0), ob_inf = S(0);
+    const Status st = search_detail::scaled_zone(l, k, v_norm[0], v_norm[1], z, oa_inf, ob_inf);
+    rho = max_num(z.R_a, z.R_b);
+    broad_scale = S(1) + oa_inf + ob_inf + rho;
     return st;
   }
   bool may_touch(const BoundingSphere<S>& b) const { return !(broad_margin(b) > S(0)); }
@@ -365,7 +376,7 @@ struct SampledZone {
     b = z.o_b;
     // Every hull point is within outward_bound() of the round cone, itself inside the capsule
     // [o_a, o_b] of radius max(R_a, R_b).
-    rho = std::fmax(z.R_a, z.R_b) + hull.outward_bound();
+    rho = max_num(z.R_a, z.R_b) + hull.outward_bound();
     return is_finite(rho) ? Status::Ok : Status::NonFinite;
   }
   bool may_touch(const BoundingSphere<S>& bs) const {
@@ -406,7 +417,7 @@ struct ExactZone {
 
   Status prepare(const LinkState<S>& l, S k) {
     Status st = search_detail::scaled_zone(l, k, whole);
-    rho = std::fmax(whole.R_a, whole.R_b);
+    rho = max_num(whole.R_a, whole.R_b);
     Vec3<S> o_prev = whole.o_a;
     S R_prev = whole.R_a;
     for (std::size_t i = 0; i < kExactPieces; ++i) {  // bound: kExactPieces
@@ -418,7 +429,7 @@ struct ExactZone {
       piece[i].R_a = R_prev;
       piece[i].o_b = o1;
       piece[i].R_b = R1;
-      piece_rho[i] = std::fmax(R_prev, R1);
+      piece_rho[i] = max_num(R_prev, R1);
       if (st == Status::Ok) st = piece[i].validate();
       o_prev = o1;
       R_prev = R1;
@@ -446,7 +457,7 @@ struct ExactZone {
     for (std::size_t i = 0; i < kExactPieces; ++i) {  // bound: kExactPieces
       if (search_detail::capsule_sphere_gap(piece[i].o_a, piece[i].o_b, piece_rho[i], bs) >= best)
         continue;
-      best = std::fmin(best, search_detail::cone_distance(piece[i], set, j, closed_form, calls,
+      best = min_num(best, search_detail::cone_distance(piece[i], set, j, closed_form, calls,
                                                           nullptr, stop_gap));
       if (!(best > S(0))) return S(0);
     }

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "safety/danger_zone/danger_zone.hpp"
 
 namespace dz {
@@ -33,6 +36,44 @@ TEST(DangerZoneAnalytic, SupportIsExactForRoundCone) {
   // Along +x the far end of ball b wins: (2.5, 0, 0).
   EXPECT_NEAR((z.support(Vec3<double>(1, 0, 0)) - Vec3<double>(2.5, 0, 0)).norm(), 0.0, 1e-12);
 }
+
+// The branch-free finiteness probes and min_num / max_num (safety/core/vec.hpp) against the
+// library on every class of value: they must agree exactly, both scalars, every position.
+template <class S>
+void probes_agree_with_the_library() {
+  const S inf = std::numeric_limits<S>::infinity(), nan = std::numeric_limits<S>::quiet_NaN();
+  const S mx = std::numeric_limits<S>::max(), dn = std::numeric_limits<S>::denorm_min();
+  const S vals[] = {S(0), -S(0), S(1), S(-2.5), mx, -mx, dn, -dn, inf, -inf, nan};
+  int nonfinite_seen = 0;
+  for (S a : vals) {
+    for (S b : vals) {
+      for (S c : vals) {
+        const Vec3<S> v(a, b, c);
+        const bool want = std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
+        EXPECT_EQ(is_finite(v), want);
+        EXPECT_EQ((all_finite<S>(v, a)), want && std::isfinite(a));
+        EXPECT_EQ((all_finite<S>(a, b, c)), want);  // max + max overflows in a plain sum
+        nonfinite_seen += !want;
+      }
+      const S m = min_num(a, b), M = max_num(a, b), fm = std::fmin(a, b), fM = std::fmax(a, b);
+      if (std::isnan(fm)) {
+        EXPECT_TRUE(std::isnan(m));
+      } else {
+        EXPECT_EQ(m, fm);
+        // The sign of a zero result is left open by C (fmin(+0, -0)); GCC folds it one way and
+        // glibc's call answers the other, so only the value is compared.
+      }
+      if (std::isnan(fM)) {
+        EXPECT_TRUE(std::isnan(M));
+      } else {
+        EXPECT_EQ(M, fM);
+      }
+    }
+  }
+  EXPECT_GT(nonfinite_seen, 100);
+}
+TEST(CoreProbes, FiniteProbesAndMinMaxAgreeWithTheLibraryDouble) { probes_agree_with_the_library<double>(); }
+TEST(CoreProbes, FiniteProbesAndMinMaxAgreeWithTheLibraryFloat) { probes_agree_with_the_library<float>(); }
 
 }  // namespace
 }  // namespace dz
