@@ -18,7 +18,7 @@ name=$scene
 [ -f "$scene" ] && name=$(basename "$scene" .dzfr)
 work=${2:-$root/build/fw-replay-$name}
 DZFW_REPLAY=${DZFW_REPLAY:-$root/build/host-release/sim/dzfw-replay}
-TARGET_BUILD=${TARGET_BUILD:-$root/build/cortex-m7}
+TARGET_BUILD=$(cd "${TARGET_BUILD:-$root/build/cortex-m7}" && pwd)  # absolute: QEMU runs in $work
 image="$TARGET_BUILD/hal/target/dz_fw_replay.elf"
 mkdir -p "$work/report"
 t0=$SECONDS

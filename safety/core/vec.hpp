@@ -48,8 +48,21 @@ inline bool all_finite(const T&... v) {
 // function; the core calls them on every hot path). The same rule: a NaN argument is ignored,
 // NaN only if both are; for ordered arguments b < a ? b : a (fmax: b > a ? b : a), the same
 // value as the library (CoreProbes.*). Of two equal arguments the first is returned, as glibc's
-// x86-64 call does for +0 and -0 (C leaves that sign open; vminnm on the Cortex-M answers -0):
-// host and target now agree on it, and the core never depends on the sign of a zero min or max.
+// x86-64 call does for +0 and -0 (C leaves that sign open; vminnm on the Cortex-M7 answers -0
+// for both orders, as it did before); the core never depends on the sign of a zero min or max.
+#if defined(__ARM_FEATURE_NUMERIC_MAXMIN) || (defined(__ARM_ARCH_7EM__) && defined(__ARM_FP) && __ARM_FP == 14)
+// ARMv8, and the Cortex-M7 (ARMv7E-M with FPv5-D16, the only one with a double FPU): std::fmin /
+// std::fmax are the single instructions vminnm / vmaxnm, the same value and NaN rule as below;
+// kept (a compare and select costs more instructions there).
+template <class S>
+inline S min_num(S a, S b) {
+  return std::fmin(a, b);
+}
+template <class S>
+inline S max_num(S a, S b) {
+  return std::fmax(a, b);
+}
+#else
 template <class S>
 inline S min_num(S a, S b) {
   if (b != b) return a;
@@ -62,6 +75,7 @@ inline S max_num(S a, S b) {
   if (a != a) return b;
   return b > a ? b : a;
 }
+#endif
 
 // Machine epsilon of the scalar, as a named helper so numerics read like the review.
 template <class S>

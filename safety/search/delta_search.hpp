@@ -193,13 +193,21 @@ inline void certify_collision(PairBounds<S>& pb, std::size_t j, S k, S depth) {
 // Candidates proven free above k_keep (the scale of the bracket's colliding end: every later
 // test of this link is below it) leave the active list cand[0, n_cand) for good; they stay in
 // the array behind it (swap-remove), so cand[0, n_cand0) still holds every candidate.
-template <class S, class Zone>
+// `prepared()` builds the zone at k on first use (a test that its certificates decide needs no
+// zone) and answers whether it is valid; an invalid zone is a collision (hit unchanged), as
+// before any pair is looked at.
+template <class S, class Zone, class Prepare>
 bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::uint16_t* cand,
                              std::size_t& n_cand, int& hit, std::uint32_t& calls, S k, S k_keep,
-                             PairBounds<S>& pb, std::uint32_t& narrow) {
+                             PairBounds<S>& pb, std::uint32_t& narrow, Prepare&& prepared) {
+  bool invalid = false;
   auto pair_collides = [&](std::size_t j) {
     if (S(pb.kcoll[j]) <= k) return true;  // proven colliding (nested zones)
     if (k < S(pb.free[j].kfree)) return false;  // proven free
+    if (!prepared()) {
+      invalid = true;
+      return true;
+    }
     const S m = zone.broad_margin(set.shape(j));
     if (m > S(0)) {  // the broad test proves it free, with margin m
       certify_free(pb, j, k, m);
@@ -215,10 +223,11 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
     return h;
   };
   if (hit >= 0 && pair_collides(std::size_t(hit))) return true;
+  if (invalid) return true;
   for (std::size_t c = 0; c < n_cand;) {  // bound: kMaxShapes (each pass removes or advances)
     const std::size_t j = cand[c];
     if (int(j) != hit && pair_collides(j)) {
-      hit = int(j);
+      if (!invalid) hit = int(j);
       return true;
     }
     if (S(pb.free[j].kfree) > k_keep) {  // free for every later test of this link
@@ -405,14 +414,16 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // One zone test at scale k; every status but Ok is a collision (fail safe).
     const bool certified =  // NaN slack: plain tests
         Zone::kCertified && cfg.certified_steps && pb.slack == pb.slack;
-    auto zone_test = [&](bool ok, S k, S k_keep, int& h) {
-      if (!ok) return true;
+    // `prepared()`: the zone at k is built (on first call) and valid.
+    auto zone_test = [&](auto&& prepared, S k, S k_keep, int& h) {
       if constexpr (Zone::kCertified) {
         if (certified)
-          return zone_collides_certified(zone, set, cand, n_cand, h, calls, k, k_keep, pb, narrow);
+          return zone_collides_certified(zone, set, cand, n_cand, h, calls, k, k_keep, pb, narrow,
+                                         prepared);
       }
       (void)k;
       (void)k_keep;
+      if (!prepared()) return true;
       return zone_collides(zone, set, cand, n_cand, h, calls);
     };
     // Certified lower bound of this link's distance to every obstacle at any scale <= k (the
@@ -427,7 +438,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     };
     int hit = -1;
     zone.set_stamp(1);  // stamps: 1 = the query at hi0, b + 2 = bisection step b
-    if (ok_hi && !zone_test(ok_hi, k_hi0, k_hi0, hit)) {
+    if (ok_hi && !zone_test([&] { return ok_hi; }, k_hi0, k_hi0, hit)) {
       res.per_link_delta[i] = hi0;
       link_lb[i] = link_bound(k_hi0);
       continue;
@@ -443,10 +454,24 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       ++res.iterations;
       zone.set_stamp(b + 2);
       const S k_mid = law.zone_scale(mid) / beta[i];
-      const bool ok = zone.prepare(l, k_mid) == Status::Ok;
+      // The zone at k_mid is built only if a pair needs it: a step that the certificates decide
+      // (proven free or proven colliding, nested zones) needs none, and its proofs rest on the
+      // zones they were certified at, not on this one. A zone that would be invalid is still a
+      // collision as soon as a pair needs it. Every other verdict is unchanged (the zone is a
+      // pure function of l and k_mid). An invalid zone at k_mid inside a valid bracket cannot
+      // occur up to rounding: |o(k)|_inf + R(k) is convex in k, so it stays within the domain
+      // on [0, k_hi0] when it is at k = 0 (the link, in the domain) and at k_hi0 (checked).
+      bool built = false, ok = false;
+      auto prepared = [&] {
+        if (!built) {
+          built = true;
+          ok = zone.prepare(l, k_mid) == Status::Ok;
+        }
+        return ok;
+      };
       const std::uint32_t narrow_before = narrow;
-      const bool collides = zone_test(ok, k_mid, k_hi, hit);
-      if (ok && narrow == narrow_before && certified) ++res.certified_steps;
+      const bool collides = zone_test(prepared, k_mid, k_hi, hit);
+      if ((!built || ok) && narrow == narrow_before && certified) ++res.certified_steps;
       if (collides) {  // fail safe
         hi = mid;
         k_hi = k_mid;
