@@ -42,43 +42,30 @@ struct ClosedFormResult {
   int limiting_obstacle{-1};  // points first (0..n_points-1), then spheres
 };
 
-// Distance from the link segment to the obstacle set (the whole human), for eq. 17.
+// Distance from the link segment to the obstacle set (the whole human), for eq. 17. argmin (if
+// given): the nearest obstacle (points first, then spheres; the first of equals), -1 if none.
 // Precondition: obs.validate() == Ok (otherwise 0 is returned: contact, the unsafe answer).
 template <class S>
-inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObstacles<S>& obs) {
+inline S segment_obstacle_distance(const LinkState<S>& link, const ClosedFormObstacles<S>& obs,
+                                   int* argmin = nullptr) {
+  if (argmin != nullptr) *argmin = -1;
   if (obs.validate() != Status::Ok) return S(0);
   S d = cf_detail::inf<S>();
+  auto take = [&](S g, std::size_t index) {
+    if (argmin != nullptr && g < d) *argmin = int(index);
+    d = min_num(d, g);
+  };
   for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
     (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.points[i], d2);
-    d = min_num(d, std::sqrt(d2));
+    take(std::sqrt(d2), i);
   }
   for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
     S d2 = S(0);
     (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
-    d = min_num(d, max_num(S(0), std::sqrt(d2) - obs.spheres[i].r));
+    take(max_num(S(0), std::sqrt(d2) - obs.spheres[i].r), obs.n_points + i);
   }
   return d;
-}
-
-// Index of the obstacle nearest to the link segment (points first, then spheres; the first of
-// equals), -1 if there is none. Diagnostics only.
-template <class S>
-inline int nearest_obstacle(const LinkState<S>& link, const ClosedFormObstacles<S>& obs) {
-  S best = cf_detail::inf<S>();
-  int arg = -1;
-  for (std::size_t i = 0; i < obs.n_points && i < kMaxShapes; ++i) {  // bound: kMaxShapes
-    S d2 = S(0);
-    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.points[i], d2);
-    if (std::sqrt(d2) < best) { best = std::sqrt(d2); arg = int(i); }
-  }
-  for (std::size_t i = 0; i < obs.n_spheres && i < kMaxShapes; ++i) {  // bound: kMaxShapes
-    S d2 = S(0);
-    (void)cf_detail::segment_closest(link.r_a, link.r_b, obs.spheres[i].c, d2);
-    const S g = max_num(S(0), std::sqrt(d2) - obs.spheres[i].r);
-    if (g < best) { best = g; arg = int(obs.n_points + i); }
-  }
-  return arg;
 }
 
 // Product bound above which one sphere cannot hold delta below delta_stop (eq. 18: k(delta) <=
@@ -131,7 +118,7 @@ inline Status closed_form_link_delta(const LinkState<S>& link, const ClosedFormO
   // the product bounds, so none is computed; the limiting obstacle is the nearest one.
   if (!(d_min > contact_tolerance<S>()) || !(beta > S(0))) {
     delta_lo = delta_hi = S(0);
-    limiting = nearest_obstacle(link, obs);
+    (void)segment_obstacle_distance(link, obs, &limiting);  // the nearest obstacle
     return Status::Ok;
   }
   S K_lo = cf_detail::inf<S>(), K_hi = cf_detail::inf<S>();

@@ -43,7 +43,7 @@ namespace dz {
   template Status sphere_product_bound<S>(const LinkState<S>&, const Sphere<S>&, S&, S&, S);    \
   template struct ClosedFormObstacles<S>;                                                       \
   template struct ClosedFormResult<S>;                                                          \
-  template S segment_obstacle_distance<S>(const LinkState<S>&, const ClosedFormObstacles<S>&);  \
+  template S segment_obstacle_distance<S>(const LinkState<S>&, const ClosedFormObstacles<S>&, int*); \
   template Status closed_form_link_delta<S>(const LinkState<S>&, const ClosedFormObstacles<S>&, \
                                             const BrakingLaw<S>&, S, S, S&, S&, int&, S);       \
   template ClosedFormResult<S> closed_form_delta<S>(const LinkState<S>*, std::size_t, const S*, \

@@ -233,11 +233,11 @@ inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::s
 
 // Domain of a zone (docs/safety-domain.md): every support point within kMaxZoneExtent per
 // component, i.e. |o_i| + R <= kMaxZoneExtent at both ends (pieces of ExactZone lie between).
+// oa_inf, ob_inf: |o_a|_inf and |o_b|_inf (the caller computed them once).
 template <class S>
-inline bool zone_in_domain(const DangerZone<S>& z) {
+inline bool zone_in_domain(const DangerZone<S>& z, S oa_inf, S ob_inf) {
   const S lim = S(kMaxZoneExtent);
-  return z.o_a.template lpNorm<Eigen::Infinity>() + z.R_a <= lim &&
-         z.o_b.template lpNorm<Eigen::Infinity>() + z.R_b <= lim;  // NaN -> false
+  return oa_inf + z.R_a <= lim && ob_inf + z.R_b <= lim;  // NaN -> false
 }
 
 // Zone of one (sub-)link at scale k; NonFinite if it overflows, OutOfRange if k < 0 or it leaves
@@ -254,9 +254,7 @@ inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, Dang
   ob_inf = z.o_b.template lpNorm<Eigen::Infinity>();
   const Status st = z.validate();
   if (st != Status::Ok) return st;
-  const S lim = S(kMaxZoneExtent);  // zone_in_domain with the norms computed once
-  return (k >= S(0) && oa_inf + z.R_a <= lim && ob_inf + z.R_b <= lim) ? Status::Ok
-                                                                        : Status::OutOfRange;
+  return (k >= S(0) && zone_in_domain(z, oa_inf, ob_inf)) ? Status::Ok : Status::OutOfRange;
 }
 template <class S>
 inline Status scaled_zone(const LinkState<S>& l, S k, S va_norm, S vb_norm, DangerZone<S>& z) {
