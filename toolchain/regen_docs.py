@@ -444,6 +444,8 @@ def perf_instructions(ctx):
 
 GJK_ROWS = [("AnalyticDZ_vs_Capsule", "analytic DZ vs capsule"),
             ("AnalyticDZ_vs_Poly100", "analytic DZ vs 100-vertex polytope"),
+            ("AnalyticDZ_vs_Hull100", "the same polytopes with their hull topology (`HullPolytope`; both "
+             "channels through its climbing support)"),
             ("Sampled200_vs_Poly100", "sampled DZ (202) vs 100-vertex polytope"),
             ("Sampled435_vs_Poly100", "sampled DZ (434) vs 100-vertex polytope")]
 
@@ -469,6 +471,52 @@ def perf_gjk(ctx):
         r = o["cpu_us"] / g["cpu_us"]
         lines += ["", f"Goal own / libccd GJK ≤ 0.33 (issue 12; issue 3 had ≤ 0.5) on the analytic DZ vs a 100-vertex polytope: "
                   f"{'met' if r <= 0.33 else 'NOT met'} in this run ({r:.2f} at load average {load()})."]
+    h, b = res.get("BM_Own_AnalyticDZ_vs_Hull100"), res.get("BM_HullTopology_Build100")
+    if o and g and h:
+        lines += ["", f"Own GJK through the hull topology against libccd GJK on the plain polytope (each with "
+                  f"its own support, same run): {h['cpu_us'] / g['cpu_us']:.2f} ({h['cpu_us'] * 1e3:.0f} ns "
+                  f"against {g['cpu_us'] * 1e3:.0f} ns); own through the topology / own packed scan: "
+                  f"{h['cpu_us'] / o['cpu_us']:.2f}."
+                  + (f" Building one topology (100 points, certified and verified) takes "
+                     f"{b['cpu_us']:.0f} µs, once per polytope." if b else "")]
+    # The key case on 20 scenarios only (their data stays in cache, as the same obstacles do in
+    # the firmware's cycle), same binary, run right after.
+    reps = "1" if ctx.quick else "3"
+    out = os.path.join(ctx.tmp, "bench_gjk_hot.json")
+    sh([ctx.bin("bench_gjk"), "--hot", "20", f"--benchmark_repetitions={reps}",
+        "--benchmark_filter=(Own|CcdGjk)_AnalyticDZ_vs_(Poly100|Hull100)$",
+        "--benchmark_out=" + out, "--benchmark_out_format=json"])
+    with open(out) as f:
+        hot = {b["run_name"].split("/")[0]: b["cpu_time"] for b in json.load(f)["benchmarks"]
+               if (reps == "1" and b.get("run_type") == "iteration") or b.get("aggregate_name") == "median"}
+    if all(k in hot for k in ("BM_Own_AnalyticDZ_vs_Poly100", "BM_CcdGjk_AnalyticDZ_vs_Poly100",
+                              "BM_Own_AnalyticDZ_vs_Hull100", "BM_CcdGjk_AnalyticDZ_vs_Hull100")):
+        cp = hot["BM_CcdGjk_AnalyticDZ_vs_Poly100"]
+        lines += ["", "Hot caches (`build/host-release/tests/bench/bench_gjk --hot 20 "
+                  "--benchmark_filter='(Own|CcdGjk)_AnalyticDZ_vs_(Poly100|Hull100)$'`: the queries cycle "
+                  "through 20 scenarios): own packed scan / libccd on the plain polytope "
+                  f"{hot['BM_Own_AnalyticDZ_vs_Poly100'] / cp:.2f}; own through the hull topology / libccd on "
+                  f"the plain polytope {hot['BM_Own_AnalyticDZ_vs_Hull100'] / cp:.2f} "
+                  f"({hot['BM_Own_AnalyticDZ_vs_Hull100']:.0f} ns against {cp:.0f} ns); own / libccd both "
+                  f"through the climbing support {hot['BM_Own_AnalyticDZ_vs_Hull100'] / hot['BM_CcdGjk_AnalyticDZ_vs_Hull100']:.2f}."]
+    if shutil.which("valgrind"):  # deterministic instructions per query of the key case
+        exe, ir = ctx.bin("bench_gjk"), {}
+        for case in ("own-poly", "ccd-poly", "own-hull", "ccd-hull"):
+            out = os.path.join(ctx.tmp, "cg.gjk." + case)
+            p = subprocess.run(["valgrind", "--tool=callgrind", "--collect-atstart=no",
+                                "--callgrind-out-file=" + out, exe, "--count", case],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+            if p.returncode != 0:
+                raise SystemExit(f"regen-docs: bench_gjk --count {case} failed: {p.stderr[-2000:]}")
+            ir[case] = int(re.search(r"Collected : (\d+)", p.stderr).group(1)) / 1000.0
+        lines += ["", "Instructions per query of the key case (`valgrind --tool=callgrind --collect-atstart=no "
+                  "build/host-release/tests/bench/bench_gjk --count CASE`, the 1000 queries once each, "
+                  "deterministic): "
+                  f"own packed scan {ir['own-poly']:,.0f}, libccd on the plain polytope {ir['ccd-poly']:,.0f} "
+                  f"(own / libccd {ir['own-poly'] / ir['ccd-poly']:.2f}); own through the hull topology "
+                  f"{ir['own-hull']:,.0f}, libccd through the same climbing support {ir['ccd-hull']:,.0f} "
+                  f"(own through the topology / libccd on the plain polytope {ir['own-hull'] / ir['ccd-poly']:.2f}; "
+                  f"loop against loop on the same support {ir['own-hull'] / ir['ccd-hull']:.2f})."]
     extra = [(k, l) for k, l in (("BM_Own_AnalyticDZ_vs_Poly100_float", "float (the target precision)"),
                                  ("BM_Own_AnalyticDZ_vs_Poly100_distance", "`gjk_distance` (full distance, witnesses)"))
              if k in res]

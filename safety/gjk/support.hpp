@@ -1,5 +1,6 @@
 // Support-mapping customisation point of GJK. GJK wraps each operand in Prepared<S, Shape> once
-// per run: by default it forwards to shape.support(d) / shape.center(); a vertex-list shape
+// per run: a shape with a hull topology (HullPolytope) climbs from the previous support vertex;
+// otherwise by default it forwards to shape.support(d) / shape.center(); a vertex-list shape
 // (ConvexPolytope, SampledHull) is copied once into a PackedVertices (structure-of-arrays, vector
 // scan; packed_polytope.hpp), which returns exactly the vertex the shape's support returns. An
 // empty, unbuilt or over-full one (hull_vertex_count() = 0 or > capacity) yields NaN points,
@@ -29,10 +30,31 @@ struct is_vertex_list<S, Shape,
                                   decltype(Shape::kHullCapacity)>>
     : std::is_same<decltype(std::declval<const Shape&>().hull_vertices()), const Vec3<S>*> {};
 
-template <class S, class Shape, bool = is_vertex_list<S, Shape>::value>
-class Prepared {
+// Shapes with a hull topology (HullPolytope): support_from(d, hint) climbs from the previous
+// answer, so consecutive GJK directions cost a few vertex degrees (hull_polytope.hpp).
+template <class S, class Shape, class = void>
+struct has_climb : std::false_type {};
+template <class S, class Shape>
+struct has_climb<S, Shape, std::void_t<decltype(std::declval<const Shape&>().support_from(
+                               std::declval<const Vec3<S>&>(), std::declval<std::size_t&>()))>>
+    : std::true_type {};
+
+template <class S, class Shape>
+class Climbing {
  public:
-  explicit Prepared(const Shape& shape) : s_(shape) {}
+  explicit Climbing(const Shape& shape) : s_(shape), hint_(shape.start_vertex()) {}
+  Vec3<S> support(const Vec3<S>& d) const { return s_.support_from(d, hint_); }
+  Vec3<S> center() const { return s_.center(); }
+
+ private:
+  const Shape& s_;
+  mutable std::size_t hint_;
+};
+
+template <class S, class Shape, bool = is_vertex_list<S, Shape>::value>
+class PreparedScan {
+ public:
+  explicit PreparedScan(const Shape& shape) : s_(shape) {}
   Vec3<S> support(const Vec3<S>& d) const { return s_.support(d); }
   Vec3<S> center() const { return s_.center(); }
 
@@ -41,9 +63,9 @@ class Prepared {
 };
 
 template <class S, class Shape>
-class Prepared<S, Shape, true> {
+class PreparedScan<S, Shape, true> {
  public:
-  explicit Prepared(const Shape& shape)
+  explicit PreparedScan(const Shape& shape)
       : ok_(shape.hull_vertex_count() >= 1 && shape.hull_vertex_count() <= Shape::kHullCapacity),
         p_(shape.hull_vertices(), ok_ ? shape.hull_vertex_count() : 0, shape.center()) {}
   Vec3<S> support(const Vec3<S>& d) const { return ok_ ? p_.support(d) : nan_point(); }
@@ -57,6 +79,10 @@ class Prepared<S, Shape, true> {
   bool ok_;
   PackedVertices<S, Shape::kHullCapacity> p_;  // packs nothing unless ok_
 };
+
+// What GJK wraps each operand in: a climbing support, a packed vertex copy, or forwarding.
+template <class S, class Shape>
+using Prepared = std::conditional_t<has_climb<S, Shape>::value, Climbing<S, Shape>, PreparedScan<S, Shape>>;
 
 }  // namespace gjk_detail
 }  // namespace dz

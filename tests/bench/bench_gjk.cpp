@@ -7,9 +7,11 @@
 //   analytic case; libccd 2.1 GJK and MPR on the same pairs (through sim/lib/ccd_adapter).
 // Run: build/<dir>/tests/bench/bench_gjk   (Release; see docs/performance.md)
 #include <benchmark/benchmark.h>
+#include <valgrind/callgrind.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <random>
@@ -19,6 +21,7 @@
 #include "safety/danger_zone/danger_zone.hpp"
 #include "safety/danger_zone/sampled_hull.hpp"
 #include "safety/geometry/shapes.hpp"
+#include "safety/geometry/hull_polytope.hpp"
 #include "safety/gjk/gjk.hpp"
 #if DZ_BENCH_LIBCCD
 #include "sim/lib/ccd_adapter.hpp"
@@ -29,6 +32,10 @@ namespace {
 using V = dz::Vec3<double>;
 using Poly = dz::ConvexPolytope<double>;
 constexpr std::size_t kScenarios = 1000;
+// Queries cycle through the first n_hot scenarios (default: all 1000, cold caches). `--hot N`
+// cycles through N of them, so that their data stays in cache (the firmware's case: the same
+// obstacles every cycle).
+std::size_t n_hot = kScenarios;
 constexpr std::size_t kObstacleVertices = 100;
 
 struct Scenario {
@@ -43,6 +50,7 @@ struct QuerySet {
   std::vector<dz::SampledHull435<double>> h435;
   std::vector<dz::DangerZone<float>> zf;
   std::vector<dz::ConvexPolytope<float>> pf;
+  std::vector<dz::HullPolytope<double>> hull;  // the same polytopes with their hull topology
 };
 
 V unit(std::mt19937& rng) {
@@ -125,6 +133,9 @@ const QuerySet& queries() {
       dz::ConvexPolytope<float> pf;
       for (std::size_t i = 0; i < s.poly.n; ++i) (void)pf.push(s.poly.v[i].cast<float>());
       out.pf.push_back(pf);
+      static dz::HullBuildWorkspace<dz::kMaxPolytopeVertices> ws;
+      out.hull.emplace_back();
+      if (out.hull.back().build(s.poly, ws) != dz::Status::Ok) std::abort();
     }
     return out;
   }();
@@ -143,7 +154,7 @@ void run(benchmark::State& state, F query) {
     hits += r.first ? 1u : 0u;
     calls += r.second;
     ++n;
-    i = (i + 1 == kScenarios) ? 0 : i + 1;
+    i = (i + 1 >= n_hot) ? 0 : i + 1;
   }
   state.counters["collide"] = double(hits) / double(n);
   state.counters["supp/q"] = double(calls) / double(n);
@@ -167,6 +178,20 @@ void BM_Own_AnalyticDZ_vs_Poly100_float(benchmark::State& st) {
 void BM_Own_AnalyticDZ_vs_Poly100_distance(benchmark::State& st) {
   run(st, [](const QuerySet& q, std::size_t i) { return own(dz::gjk_distance<double>(q.s[i].z, q.s[i].poly)); });
 }
+void BM_Own_AnalyticDZ_vs_Hull100(benchmark::State& st) {
+  run(st, [](const QuerySet& q, std::size_t i) { return own(dz::gjk_intersect<double>(q.s[i].z, q.hull[i])); });
+}
+// Cost of the precomputed topology: one build per polytope (outside the query timings above).
+void BM_HullTopology_Build100(benchmark::State& st) {
+  const QuerySet& q = queries();
+  static dz::HullBuildWorkspace<dz::kMaxPolytopeVertices> ws;
+  static dz::HullPolytope<double> h;
+  std::size_t i = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(h.build(q.s[i].poly, ws));
+    i = (i + 1 >= n_hot) ? 0 : i + 1;
+  }
+}
 void BM_Own_Sampled200_vs_Poly100(benchmark::State& st) {
   run(st, [](const QuerySet& q, std::size_t i) { return own(dz::gjk_intersect<double>(q.h200[i], q.s[i].poly)); });
 }
@@ -177,6 +202,8 @@ BENCHMARK(BM_Own_AnalyticDZ_vs_Capsule);
 BENCHMARK(BM_Own_AnalyticDZ_vs_Poly100);
 BENCHMARK(BM_Own_AnalyticDZ_vs_Poly100_float);
 BENCHMARK(BM_Own_AnalyticDZ_vs_Poly100_distance);
+BENCHMARK(BM_Own_AnalyticDZ_vs_Hull100);
+BENCHMARK(BM_HullTopology_Build100);
 BENCHMARK(BM_Own_Sampled200_vs_Poly100);
 BENCHMARK(BM_Own_Sampled435_vs_Poly100);
 
@@ -197,6 +224,12 @@ void BM_CcdGjk_AnalyticDZ_vs_Poly100(benchmark::State& st) {
 void BM_CcdMpr_AnalyticDZ_vs_Poly100(benchmark::State& st) {
   run(st, [](const QuerySet& q, std::size_t i) { return ccd(dz::sim::ccd_intersect_mpr(q.s[i].z, q.s[i].poly)); });
 }
+void BM_CcdGjk_AnalyticDZ_vs_Hull100(benchmark::State& st) {
+  run(st, [](const QuerySet& q, std::size_t i) { return ccd(dz::sim::ccd_intersect_gjk(q.s[i].z, q.hull[i])); });
+}
+void BM_CcdMpr_AnalyticDZ_vs_Hull100(benchmark::State& st) {
+  run(st, [](const QuerySet& q, std::size_t i) { return ccd(dz::sim::ccd_intersect_mpr(q.s[i].z, q.hull[i])); });
+}
 void BM_CcdGjk_Sampled200_vs_Poly100(benchmark::State& st) {
   run(st, [](const QuerySet& q, std::size_t i) { return ccd(dz::sim::ccd_intersect_gjk(q.h200[i], q.s[i].poly)); });
 }
@@ -213,6 +246,8 @@ BENCHMARK(BM_CcdGjk_AnalyticDZ_vs_Capsule);
 BENCHMARK(BM_CcdMpr_AnalyticDZ_vs_Capsule);
 BENCHMARK(BM_CcdGjk_AnalyticDZ_vs_Poly100);
 BENCHMARK(BM_CcdMpr_AnalyticDZ_vs_Poly100);
+BENCHMARK(BM_CcdGjk_AnalyticDZ_vs_Hull100);
+BENCHMARK(BM_CcdMpr_AnalyticDZ_vs_Hull100);
 BENCHMARK(BM_CcdGjk_Sampled200_vs_Poly100);
 BENCHMARK(BM_CcdMpr_Sampled200_vs_Poly100);
 BENCHMARK(BM_CcdGjk_Sampled435_vs_Poly100);
@@ -233,7 +268,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void ratios() const {
     static const char* const kCases[] = {"AnalyticDZ_vs_Capsule", "AnalyticDZ_vs_Poly100",
-                                         "Sampled200_vs_Poly100", "Sampled435_vs_Poly100"};
+                                         "AnalyticDZ_vs_Hull100", "Sampled200_vs_Poly100",
+                                         "Sampled435_vs_Poly100"};
     std::printf("\nRatio own GJK / libccd, CPU time per query on the same queries (same run; < 1 = own faster):\n");
     for (const char* c : kCases) {
       const auto own = ns_.find(std::string("BM_Own_") + c);
@@ -251,7 +287,37 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+// `bench_gjk --count CASE` under `valgrind --tool=callgrind --collect-atstart=no`: every one of
+// the 1000 queries once, and nothing else, is counted (deterministic instructions per query).
+static int count(const std::string& c) {
+  const QuerySet& q = queries();
+  std::size_t hits = 0;
+  CALLGRIND_TOGGLE_COLLECT;
+  for (std::size_t i = 0; i < kScenarios; ++i) {
+    bool hit = false;
+    if (c == "own-poly") hit = dz::gjk_intersect<double>(q.s[i].z, q.s[i].poly).collides();
+    else if (c == "own-hull") hit = dz::gjk_intersect<double>(q.s[i].z, q.hull[i]).collides();
+#if DZ_BENCH_LIBCCD
+    else if (c == "ccd-poly") hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.s[i].poly).collides;
+    else if (c == "ccd-hull") hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.hull[i]).collides;
+#endif
+    else return 2;
+    hits += hit ? 1u : 0u;
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  std::printf("queries %zu collide %zu\n", kScenarios, hits);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--count") return count(argv[2]);
+  if (argc >= 3 && std::string(argv[1]) == "--hot") {
+    n_hot = std::strtoul(argv[2], nullptr, 10);
+    if (n_hot < 1 || n_hot > kScenarios) return 2;
+    argv[2] = argv[0];  // drop the two arguments for the benchmark library
+    argc -= 2;
+    argv += 2;
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   (void)queries();  // build the query sets outside the timed region

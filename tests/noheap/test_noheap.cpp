@@ -8,6 +8,7 @@
 // every test reports SKIPPED (GTEST_SKIP), never passed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 
@@ -15,6 +16,7 @@
 #include "safety/danger_zone/dz_exact.hpp"
 #include "safety/danger_zone/exact_mesh.hpp"
 #include "safety/danger_zone/sampled_hull.hpp"
+#include "safety/geometry/hull_polytope.hpp"
 #include "safety/geometry/shapes.hpp"
 #include "safety/gjk/gjk.hpp"
 #include "safety/kinematics/presets.hpp"
@@ -173,6 +175,13 @@ void build_tip_zones(World<S>& w, DangerZone<S>& z, Status (&st)[4]) {
   st[2] = w.hull435.build(z);
   st[3] = w.mesh.build(z, tip, w.kTb, S(1));
 }
+// The same, outside the armed hook, for tests that only need the zones built.
+template <class S>
+bool tip_zones_ok(World<S>& w, DangerZone<S>& z) {
+  Status st[4];
+  build_tip_zones(w, z, st);
+  return st[0] == Status::Ok && st[1] == Status::Ok && st[2] == Status::Ok && st[3] == Status::Ok;
+}
 
 TYPED_TEST(NoHeap, DangerZones) {
   using S = TypeParam;
@@ -205,9 +214,7 @@ TYPED_TEST(NoHeap, Gjk) {
   DZ_REQUIRE_HOOK();
   World<S>& w = world<S>();
   DangerZone<S> z;
-  Status st[4];
-  build_tip_zones(w, z, st);
-  for (Status s : st) ASSERT_EQ(s, Status::Ok);
+  ASSERT_TRUE(tip_zones_ok(w, z));
   const LinkState<S>& tip = w.links[w.n_links - 1];
   // Two spheres 0.3 m apart surface to surface; a capsule 0.2 m beyond the zone's far end.
   const Sphere<S> s1{Vec3<S>(S(1), S(0), S(1)), S(0.1)}, s2{Vec3<S>(S(1.5), S(0), S(1)), S(0.1)};
@@ -249,6 +256,42 @@ TYPED_TEST(NoHeap, Gjk) {
   EXPECT_EQ(r[7].status, GjkStatus::Separated);
   EXPECT_EQ(r[8].status, GjkStatus::Separated);
   EXPECT_GT(r[8].distance, S(0.1));
+}
+
+// The hull topology's builder and the climbing support (hull_polytope.hpp): a 60-point
+// Fibonacci sphere of radius 0.2 m, 0.3 m beyond the zone's far ball.
+TYPED_TEST(NoHeap, HullTopologyAndClimb) {
+  using S = TypeParam;
+  DZ_REQUIRE_HOOK();
+  World<S>& w = world<S>();
+  DangerZone<S> z;
+  ASSERT_TRUE(tip_zones_ok(w, z));
+  const Vec3<S> c = z.o_b + (z.R_b + S(0.5)) * w.dir;
+  static ConvexPolytope<S> p;
+  p.n = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double y = 1.0 - (2.0 * i + 1.0) / 60.0, r = std::sqrt(1.0 - y * y), a = 2.399963 * i;
+    ASSERT_EQ(p.push(Vec3<S>(c + S(0.2) * Vec3<double>(r * std::cos(a), y, r * std::sin(a)).cast<S>())), Status::Ok);
+  }
+  static HullBuildWorkspace<kMaxPolytopeVertices> ws;
+  static HullPolytope<S> h;
+  Status built = Status::InternalMismatch;
+  GjkResult<S> r[3];
+  const std::size_t n = allocations_of([&] {
+    built = h.build(p, ws);
+    r[0] = gjk_intersect<S>(z, h);  // Separated
+    r[1] = gjk_distance<S>(z, h);   // Separated, distance ~0.3
+    r[2] = gjk_distance<S>(z, p);   // the same through the packed scan
+  });
+  EXPECT_EQ(n, 0u);
+  ASSERT_EQ(built, Status::Ok);
+  EXPECT_TRUE(h.climbing());
+  EXPECT_EQ(r[0].status, GjkStatus::Separated);
+  EXPECT_EQ(r[1].status, GjkStatus::Separated);
+  EXPECT_EQ(r[2].status, GjkStatus::Separated);
+  const S tol = std::is_same<S, float>::value ? S(1e-4) : S(1e-8);
+  EXPECT_NEAR(r[1].distance, r[2].distance, tol);
+  EXPECT_NEAR(r[1].distance, S(0.3), S(0.02));
 }
 
 TYPED_TEST(NoHeap, PoliciesAndClosedForm) {
