@@ -5,7 +5,12 @@
 //   own GJK (double, gjk_intersect): analytic DZ vs capsule, analytic DZ vs 100-vertex polytope,
 //   sampled DZ (SampledHull200 / SampledHull435) vs 100-vertex polytope; float variant of the
 //   analytic case; libccd 2.1 GJK and MPR on the same pairs (through sim/lib/ccd_adapter).
+// Also: the same polytopes with a precomputed hull topology (HullPolytope, climbing support),
+// both channels, and the cost of building one topology.
 // Run: build/<dir>/tests/bench/bench_gjk   (Release; see docs/performance.md)
+//      bench_gjk --hot N ...    the queries cycle through the first N scenarios (hot caches)
+//      bench_gjk --count CASE   under callgrind: own-poly | own-hull | ccd-poly | ccd-hull, the
+//                               1000 queries once each (deterministic instructions per query)
 #include <benchmark/benchmark.h>
 #include <valgrind/callgrind.h>
 
@@ -291,17 +296,21 @@ class RatioReporter : public benchmark::ConsoleReporter {
 // the 1000 queries once, and nothing else, is counted (deterministic instructions per query).
 static int count(const std::string& c) {
   const QuerySet& q = queries();
+  const int k = c == "own-poly" ? 0 : c == "own-hull" ? 1 : c == "ccd-poly" ? 2 : c == "ccd-hull" ? 3 : -1;
+  if (k < 0 || (k >= 2 && !DZ_BENCH_LIBCCD)) return 2;
   std::size_t hits = 0;
   CALLGRIND_TOGGLE_COLLECT;
   for (std::size_t i = 0; i < kScenarios; ++i) {
     bool hit = false;
-    if (c == "own-poly") hit = dz::gjk_intersect<double>(q.s[i].z, q.s[i].poly).collides();
-    else if (c == "own-hull") hit = dz::gjk_intersect<double>(q.s[i].z, q.hull[i]).collides();
+    switch (k) {
+      case 0: hit = dz::gjk_intersect<double>(q.s[i].z, q.s[i].poly).collides(); break;
+      case 1: hit = dz::gjk_intersect<double>(q.s[i].z, q.hull[i]).collides(); break;
 #if DZ_BENCH_LIBCCD
-    else if (c == "ccd-poly") hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.s[i].poly).collides;
-    else if (c == "ccd-hull") hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.hull[i]).collides;
+      case 2: hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.s[i].poly).collides; break;
+      case 3: hit = dz::sim::ccd_intersect_gjk(q.s[i].z, q.hull[i]).collides; break;
 #endif
-    else return 2;
+      default: break;
+    }
     hits += hit ? 1u : 0u;
   }
   CALLGRIND_TOGGLE_COLLECT;
