@@ -48,14 +48,13 @@ int run_robot_emu(const std::vector<std::string>& argv) {
   if (!a.has("link")) throw UsageError("--link SPEC is required");
   emu::ResetPlan reset;
   reset.wanted = a.has("reset-at");
-  reset.at = std::strtod(a.get("reset-at", "0").c_str(), nullptr);
+  reset.at = emu::number_option(a, "reset-at", 0, 0, 86400);
   char* crc_end = nullptr;
   const std::string crc_text = a.get("reset-crc", "");
   const unsigned long reset_crc = std::strtoul(crc_text.c_str(), &crc_end, 16);
-  const long requester = std::strtol(a.get("requester", "1").c_str(), nullptr, 10);
-  if (reset.wanted && (!(reset.at >= 0) || crc_text.empty() || *crc_end != '\0' || reset_crc > 0xFFFFFFFFul))
+  const std::uint64_t requester = emu::integer_option(a, "requester", 1, 1, 0xFFFF);
+  if (reset.wanted && (crc_text.empty() || *crc_end != '\0' || reset_crc > 0xFFFFFFFFul))
     throw UsageError("--reset-at S needs --reset-crc HEX (the configuration CRC, dzfw --check-config)");
-  if (requester < 1 || requester > 0xFFFF) throw UsageError("--requester: 1..65535");
   reset.crc = static_cast<std::uint32_t>(reset_crc);
   reset.requester = static_cast<std::uint16_t>(requester);
   emu::PduLink link;

@@ -32,8 +32,7 @@ int run_vision_emu(const std::vector<std::string>& argv) {
     return emu::is_comm_fault(k) || k == emu::FaultKind::Blind || k == emu::FaultKind::Stale;
   });
   if (!a.has("link")) throw UsageError("--link SPEC is required");
-  const double latency = std::strtod(a.get("latency", "0.02").c_str(), nullptr);
-  if (!(latency >= 0 && latency <= 0.2)) throw UsageError("--latency: seconds in [0, 0.2]");
+  const double latency = emu::number_option(a, "latency", 0.02, 0, 0.2);
   emu::PduLink link;
   std::string err;
   if (!link.open(a.get("link", ""), err)) throw UsageError(err);

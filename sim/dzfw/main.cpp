@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,19 @@ std::uint64_t thread_cpu_us() {
 
 }  // namespace
 
+// The number `text` of option `name` in [lo, hi], whole if `whole`; exits 2 with the usage
+// otherwise (an integrator's typo must not start the firmware with a default or a wrapped value).
+static double option_number(const char* name, const std::string& text, double lo, double hi, bool whole) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(x >= lo && x <= hi) || (whole && x != std::floor(x))) {
+    std::fprintf(stderr, "dzfw: %s: expected a %s in [%.17g, %.17g], got '%s'\n%s", name,
+                 whole ? "whole number" : "number", lo, hi, text.c_str(), kUsage);
+    std::exit(2);
+  }
+  return x;
+}
+
 int main(int argc, char** argv) {
   using namespace dz;
   std::string robot_spec, vision_spec, config_path, record_path;
@@ -74,11 +88,11 @@ int main(int argc, char** argv) {
     else if (a == "--vision") vision_spec = val();
     else if (a == "--config") config_path = val();
     else if (a == "--record") record_path = val();
-    else if (a == "--max-seconds") max_seconds = std::atof(val().c_str());
-    else if (a == "--robot-delay-us") robot_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
-    else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(std::atol(val().c_str()));
-    else if (a == "--epoch-us") epoch_us = std::strtoull(val().c_str(), nullptr, 10);
-    else if (a == "--cell") cell = static_cast<unsigned>(std::atoi(val().c_str()));
+    else if (a == "--max-seconds") max_seconds = option_number("--max-seconds", val(), 0, 86400, false);
+    else if (a == "--robot-delay-us") robot_delay_us = static_cast<std::uint32_t>(option_number("--robot-delay-us", val(), 0, 1e6, true));
+    else if (a == "--vision-delay-us") vision_delay_us = static_cast<std::uint32_t>(option_number("--vision-delay-us", val(), 0, 1e6, true));
+    else if (a == "--epoch-us") epoch_us = static_cast<std::uint64_t>(option_number("--epoch-us", val(), 0, 9007199254740992.0, true));
+    else if (a == "--cell") cell = static_cast<unsigned>(option_number("--cell", val(), 1, 255, true));
     else if (a == "--check-config") check_config = true;
     else if (a == "--help" || a == "-h") { std::fputs(kUsage, stdout); return 0; }
     else { std::fprintf(stderr, "dzfw: unknown option '%s'\n%s", a.c_str(), kUsage); return 2; }

@@ -28,6 +28,15 @@ double number_option(const cli::Args& a, const std::string& k, double fallback, 
   return x;
 }
 
+std::uint64_t integer_option(const cli::Args& a, const std::string& k, std::uint64_t fallback,
+                             std::uint64_t lo, std::uint64_t hi) {
+  const double x = number_option(a, k, double(fallback), double(lo), double(hi));
+  if (x != std::floor(x))
+    throw cli::UsageError("option '--" + k + "': expected a whole number in [" + std::to_string(lo) +
+                          ", " + std::to_string(hi) + "], got '" + a.get(k, "") + "'");
+  return static_cast<std::uint64_t>(x);
+}
+
 namespace {
 std::vector<std::string> all(const cli::Args& a, const std::string& k) {
   std::vector<std::string> v;
@@ -43,9 +52,9 @@ std::vector<std::string> common_valued() {
 
 void parse_common(const cli::Args& a, EmuCommon& c, const std::function<bool(FaultKind)>& allowed) {
   c.max_seconds = number_option(a, "max-seconds", 0, 0, 86400);
-  c.epoch_us = static_cast<std::uint64_t>(number_option(a, "epoch-us", 0, 0, 1.8e19));
+  c.epoch_us = integer_option(a, "epoch-us", 0, 0, std::uint64_t(1) << 53);
   if (c.epoch_us == 0) c.epoch_us = mono_us();
-  c.cell = static_cast<unsigned>(number_option(a, "cell", 1, 1, 255));
+  c.cell = static_cast<unsigned>(integer_option(a, "cell", 1, 1, 255));
   c.bvh = a.get("bvh", std::string(DZ_MOCAP_DIR) + "/cmu_131_01_start_walk_stop.bvh");
   std::string err;
   if (!make_fault_plan(all(a, "fault"), all(a, "fault-at"), all(a, "fault-for"), allowed, c.faults, err))

@@ -23,6 +23,10 @@ struct EmuCommon {
 
 // The number of option --k in [lo, hi] (fallback if absent); UsageError otherwise.
 double number_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi);
+// The whole number of option --k in [lo, hi] (fallback if absent): number_option whose value has
+// no fraction; UsageError otherwise (lo, hi <= 2^53, so every admitted value is exact).
+std::uint64_t integer_option(const cli::Args& a, const std::string& k, std::uint64_t fallback,
+                             std::uint64_t lo, std::uint64_t hi);
 // Valued options every emulator accepts.
 std::vector<std::string> common_valued();
 // Fills `c` from `a` (UsageError on a bad value); `allowed` filters the fault kinds.

@@ -1,4 +1,8 @@
 dz_test_area(system)
+# Strict numeric options of dzfw and the emulators (no link is opened: runs under ASan too).
+add_test(NAME system_cli_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_options.sh
+                                         $<TARGET_FILE:dzfw> $<TARGET_FILE:dz>)
+dz_set_test(system_cli_options)
 # The three processes on 127.0.0.1 (docs/firmware.md "System tests"). Release only: under the
 # sanitizers the 2 ms loops of three processes on a shared host are not representative.
 if(NOT DZ_TEST_TIMEOUT_SCALE GREATER 1)  # host-asan scales timeouts by 5
