@@ -481,14 +481,9 @@ def perf_gjk(ctx):
                      f"{b['cpu_us']:.0f} µs, once per polytope." if b else "")]
     # The key case on 20 scenarios only (their data stays in cache, as the same obstacles do in
     # the firmware's cycle), same binary, run right after.
-    reps = "1" if ctx.quick else "3"
-    out = os.path.join(ctx.tmp, "bench_gjk_hot.json")
-    sh([ctx.bin("bench_gjk"), "--hot", "20", f"--benchmark_repetitions={reps}",
-        "--benchmark_filter=(Own|CcdGjk)_AnalyticDZ_vs_(Poly100|Hull100)$",
-        "--benchmark_out=" + out, "--benchmark_out_format=json"])
-    with open(out) as f:
-        hot = {b["run_name"].split("/")[0]: b["cpu_time"] for b in json.load(f)["benchmarks"]
-               if (reps == "1" and b.get("run_type") == "iteration") or b.get("aggregate_name") == "median"}
+    hot, _ = run_bench(ctx, "bench_gjk", ["--hot", "20",
+                                          "--benchmark_filter=(Own|CcdGjk)_AnalyticDZ_vs_(Poly100|Hull100)$"])
+    hot = {k: v["cpu_us"] * 1e3 for k, v in hot.items()}  # ns per query
     if all(k in hot for k in ("BM_Own_AnalyticDZ_vs_Poly100", "BM_CcdGjk_AnalyticDZ_vs_Poly100",
                               "BM_Own_AnalyticDZ_vs_Hull100", "BM_CcdGjk_AnalyticDZ_vs_Hull100")):
         cp = hot["BM_CcdGjk_AnalyticDZ_vs_Poly100"]

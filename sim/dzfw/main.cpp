@@ -6,7 +6,6 @@
 #include <time.h>
 
 #include <algorithm>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +18,7 @@
 #include "sim/dzfw/config_file.hpp"
 #include "sim/dzfw/fw_host.hpp"
 #include "sim/dzfw/replay_io.hpp"
+#include "sim/emu/parse_number.hpp"
 #include "sim/emu/link_io.hpp"
 
 namespace {
@@ -54,12 +54,12 @@ std::uint64_t thread_cpu_us() {
 
 }  // namespace
 
-// The number `text` of option `name` in [lo, hi], whole if `whole`; exits 2 with the usage
-// otherwise (an integrator's typo must not start the firmware with a default or a wrapped value).
+// The number `text` of option `name` in [lo, hi], whole if `whole` (emu::parse_number); exits 2
+// with the usage otherwise (an integrator's typo must not start the firmware with a default or a
+// wrapped value).
 static double option_number(const char* name, const std::string& text, double lo, double hi, bool whole) {
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(x >= lo && x <= hi) || (whole && x != std::floor(x))) {
+  double x = 0;
+  if (!dz::emu::parse_number(text, lo, hi, whole, x)) {
     std::fprintf(stderr, "dzfw: %s: expected a %s in [%.17g, %.17g], got '%s'\n%s", name,
                  whole ? "whole number" : "number", lo, hi, text.c_str(), kUsage);
     std::exit(2);

@@ -1,4 +1,5 @@
 #include "sim/emu/emu_common.hpp"
+#include "sim/emu/parse_number.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -17,24 +18,26 @@ namespace {
 void on_signal(int) { g_emu_stop = 1; }
 }  // namespace
 
-double number_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi) {
+namespace {
+double checked_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi,
+                      bool whole) {
   if (!a.has(k)) return fallback;
   const std::string v = a.get(k, "");
-  char* e = nullptr;
-  const double x = std::strtod(v.c_str(), &e);
-  if (v.empty() || *e != '\0' || !(x >= lo && x <= hi))
-    throw cli::UsageError("option '--" + k + "': expected a number in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "], got '" + v + "'");
+  double x = 0;
+  if (!parse_number(v, lo, hi, whole, x))
+    throw cli::UsageError("option '--" + k + "': expected a " + (whole ? "whole number" : "number") +
+                          " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
   return x;
+}
+}  // namespace
+
+double number_option(const cli::Args& a, const std::string& k, double fallback, double lo, double hi) {
+  return checked_option(a, k, fallback, lo, hi, false);
 }
 
 std::uint64_t integer_option(const cli::Args& a, const std::string& k, std::uint64_t fallback,
                              std::uint64_t lo, std::uint64_t hi) {
-  const double x = number_option(a, k, double(fallback), double(lo), double(hi));
-  if (x != std::floor(x))
-    throw cli::UsageError("option '--" + k + "': expected a whole number in [" + std::to_string(lo) +
-                          ", " + std::to_string(hi) + "], got '" + a.get(k, "") + "'");
-  return static_cast<std::uint64_t>(x);
+  return static_cast<std::uint64_t>(checked_option(a, k, double(fallback), double(lo), double(hi), true));
 }
 
 namespace {

@@ -320,12 +320,14 @@ static int count(const std::string& c) {
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--count") return count(argv[2]);
-  if (argc >= 3 && std::string(argv[1]) == "--hot") {
-    n_hot = std::strtoul(argv[2], nullptr, 10);
-    if (n_hot < 1 || n_hot > kScenarios) return 2;
-    argv[2] = argv[0];  // drop the two arguments for the benchmark library
+  for (int i = 1; i + 1 < argc; ++i) {  // `--hot N` anywhere: taken out before the library sees it
+    if (std::string(argv[i]) != "--hot") continue;
+    char* end = nullptr;
+    n_hot = std::strtoul(argv[i + 1], &end, 10);
+    if (*end != '\0' || n_hot < 1 || n_hot > kScenarios) return 2;
+    for (int j = i; j + 2 < argc; ++j) argv[j] = argv[j + 2];
     argc -= 2;
-    argv += 2;
+    break;
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
