@@ -7,13 +7,13 @@
 // The t-reduced problem (min over l in [0,1] and t in R, by projection orthogonal to b) gives the
 // minimum when its t is in [0,1], else the edge t = 0 or t = 1 on its side holds one (convexity;
 // issue 12: one or two 1-D problems instead of three plus two point-segment distances). Every 1-D problem
-// min_l |p + l a| - c l is solved exactly from its candidates {0, 1, kink, stationary roots}.
+// min_l |p + l a| - c l is solved exactly at its convex minimiser clamped to [0, 1].
 // Every candidate value is f at a feasible point, so rounding can only lift the result by the
 // rounding of one evaluation; callers add kSweptSlack-scaled slack (collision when <= slack).
 // Status: an optional narrow phase (SearchConfig::narrow = NarrowPhase::ClosedForm); cross-checked
 // against GJK and brute force in tests/search/test_delta_search_swept.cpp.
-// Candidates (issue 12): each 1-D problem evaluates l = 0, 1 and its one stationary point clamped
-// to [0,1]; the square evaluates the t-reduced problem and at most one edge.
+// Candidates (issue 12): each 1-D problem evaluates its minimiser clamped to [0,1] (one norm);
+// the square evaluates the t-reduced problem, or the one vertex problem that holds its minimum.
 #pragma once
 #include <cmath>
 #include <limits>
@@ -31,29 +31,25 @@ struct Min1 {
 };
 
 // min over l in [0,1] of g(l) = |p + l a| - c l  (exact up to rounding; g is convex).
+// g is convex, so its minimum on [0,1] is at its minimiser over R clamped to [0,1], and g is
+// evaluated there only (issue 12, sixth round: one norm instead of three): for |c| < |a| the one
+// stationary point below; for |c| >= |a| g is monotone (|q.a|/|q| <= |a| <= |c|), nonincreasing
+// for c > 0 (l = 1), nondecreasing for c <= 0 (l = 0). The value is g at a feasible point.
 template <class S>
 inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
-  Min1<S> best{p.norm(), S(0)};
-  auto eval = [&](S l) {
-    if (!(l >= S(0) && l <= S(1))) return;  // NaN-safe
-    const S g = (p + l * a).norm() - c * l;
-    if (g < best.value) best = Min1<S>{g, l};
-  };
-  eval(S(1));
+  S l = c > S(0) ? S(1) : S(0);  // monotone case (and a = 0)
   const S aa = a.squaredNorm();
-  if (aa > S(0)) {
+  const S k2 = aa - c * c;  // g'(l) = q.a/|q| - c has a root only if |c| < |a|
+  if (aa > S(0) && k2 > S(0)) {
     const S l0 = -p.dot(a) / aa;  // closest axis point to the origin (the kink when q = 0)
-    const S k2 = aa - c * c;      // g'(l) = q.a/|q| - c has a root only if |c| < |a|
-    if (k2 > S(0)) {
-      // q = perp + (l - l0) a, so g'(l) = (l - l0)|a|^2/|q| - c vanishes only on c's side of l0:
-      // the one root l0 + sign(c) h; the convex g's minimum on [0,1] is at it clamped.
-      const Vec3<S> perp = p + l0 * a;  // component of p orthogonal to a
-      const S h = std::fabs(c) * perp.norm() / (std::sqrt(aa) * std::sqrt(k2));
-      const S l = c < S(0) ? l0 - h : l0 + h;
-      eval(l < S(0) ? S(0) : (l > S(1) ? S(1) : l));
-    }  // else |c| >= |a|: g is monotone, its minimum is at l = 0 or 1
+    // q = perp + (l - l0) a, so g'(l) = (l - l0)|a|^2/|q| - c vanishes only on c's side of l0:
+    // the one root l0 + sign(c) h, the minimiser of the convex g over R.
+    const Vec3<S> perp = p + l0 * a;  // component of p orthogonal to a
+    const S h = std::fabs(c) * perp.norm() / std::sqrt(aa * k2);
+    const S r = c < S(0) ? l0 - h : l0 + h;
+    l = r > S(0) ? (r < S(1) ? r : S(1)) : S(0);  // NaN -> 0 (the value then stays NaN-free)
   }
-  return best;
+  return Min1<S>{(p + l * a).norm() - c * l, l};
 }
 
 }  // namespace swept_detail

@@ -39,35 +39,89 @@ inline S triangle_closed_form_kappa(const Vec3<S>& v0, const Vec3<S>& v1, const 
   return S(1) + ee / nn;
 }
 
+namespace swept_detail {
+
+// The gap of the header comment for a triangle with N = (v1 - v0) x (v2 - v0), nn = |N| > 0.
+// Every edge's t-reduced problem either holds its minimum or names the vertex problem that does
+// (swept_distance.hpp), and the three vertex problems are shared by the two edges that meet there
+// (each solved at most once). The face candidates are all >= the plane bound min over l of
+// |n.(o(l) - v0)| - R(l) - rho (computed with the same roundings), so when the axis does not cross
+// the plane and that bound is >= the edges' minimum, they cannot lower it and are skipped: the
+// result is bit-identical to evaluating them (issue 12, sixth round).
+template <class S>
+inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
+                                      const Vec3<S>& v2, S rho, const Vec3<S>& N, S nn) {
+  constexpr S kInf = std::numeric_limits<S>::infinity();
+  if (!all_finite<S>(z.o_a, z.o_b, z.R_a, z.R_b, v0, v1, v2, rho) || !(nn > S(0)))
+    return -kInf;  // fail safe: collision (min_num would drop NaN); precondition violated
+  const Vec3<S>* const v[3] = {&v0, &v1, &v2};
+  const Vec3<S> a = z.o_b - z.o_a;
+  const S c = z.R_b - z.R_a;
+  const Vec3<S> P[3] = {z.o_a - v0, z.o_a - v1, z.o_a - v2};  // o_a - v_i
+  S vertex[3] = {kInf, kInf, kInf};
+  bool solved[3] = {false, false, false};
+  auto vertex_value = [&](int i) {
+    if (!solved[i]) {
+      vertex[i] = min_norm_minus_linear(P[i], a, c).value;
+      solved[i] = true;
+    }
+    return vertex[i];
+  };
+  S f = kInf;
+  for (int i = 0; i < 3; ++i) {  // bound: the 3 edges [v_i, v_j]
+    const int j = i == 2 ? 0 : i + 1;
+    const Vec3<S> b = *v[j] - *v[i];
+    const S bb = b.squaredNorm();
+    const S pb = P[i].dot(b);
+    const S ab = a.dot(b);
+    const Vec3<S> pp = P[i] - (pb / bb) * b;  // t eliminated by projecting
+    const Vec3<S> ap = a - (ab / bb) * b;
+    const Min1<S> m = min_norm_minus_linear(pp, ap, c);
+    const S t_free = (pb + m.arg * ab) / bb;
+    S fe;
+    if (t_free < S(0))
+      fe = vertex_value(i);  // the edge t = 0 holds the minimum (swept_distance.hpp)
+    else if (t_free > S(1))
+      fe = vertex_value(j);  // the edge t = 1
+    else
+      fe = (P[i] + m.arg * a - t_free * b).norm() - c * m.arg;  // NaN t_free: NaN
+    const S ge = fe - z.R_a - rho;
+    if (!(ge == ge)) return -kInf;  // NaN (bb = 0 from an underflow): collision
+    f = ge < f ? ge : f;
+  }
+  const Vec3<S> n = N / nn;
+  const S sa = n.dot(P[0]);          // n.(o_a - v0)
+  const S sb = n.dot(z.o_b - v0);
+  const bool crosses = (sa <= S(0) && sb >= S(0)) || (sa >= S(0) && sb <= S(0));
+  const S plane = min_num(std::fabs(sa) - z.R_a, std::fabs(sb) - z.R_b) - rho;
+  if (crosses || !(plane >= f)) {
+    // Inward edge normals (N x edge): x projects into T iff all three are >= 0.
+    const Vec3<S> m0 = N.cross(v1 - v0), m1 = N.cross(v2 - v1), m2 = N.cross(v0 - v2);
+    auto inside = [&](const Vec3<S>& x) {
+      return m0.dot(x - v0) >= S(0) && m1.dot(x - v1) >= S(0) && m2.dot(x - v2) >= S(0);
+    };
+    if (inside(z.o_a)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
+    if (inside(z.o_b)) f = min_num(f, std::fabs(sb) - z.R_b - rho);  // l = 1
+    if (crosses) {  // the axis meets the plane
+      const S den = sa - sb;
+      S l = den != S(0) ? sa / den : S(0);
+      l = l < S(0) ? S(0) : (l > S(1) ? S(1) : l);
+      if (inside(Vec3<S>(z.o_a + l * a)))
+        f = min_num(f, -(z.R_a + l * c) - rho);
+    }
+  }
+  return std::isnan(f) ? -kInf : f;
+}
+
+}  // namespace swept_detail
+
 // Signed gap between round cone z and triangle (v0, v1, v2) inflated by rho; -inf if non-finite.
 // Precondition: triangle_closed_form_kappa(v0, v1, v2) > 0.
 template <class S>
 inline S round_cone_triangle_gap(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
                                  const Vec3<S>& v2, S rho) {
-  S f = round_cone_capsule_gap(z, v0, v1, rho);  // the edges (-inf on non-finite input)
-  f = min_num(f, round_cone_capsule_gap(z, v1, v2, rho));
-  f = min_num(f, round_cone_capsule_gap(z, v2, v0, rho));
   const Vec3<S> N = (v1 - v0).cross(v2 - v0);
-  const S nn = N.norm();
-  if (!(nn > S(0))) return -std::numeric_limits<S>::infinity();  // precondition violated
-  const Vec3<S> n = N / nn;
-  // Inward edge normals (N x edge): x projects into T iff all three are >= 0.
-  const Vec3<S> m0 = N.cross(v1 - v0), m1 = N.cross(v2 - v1), m2 = N.cross(v0 - v2);
-  auto inside = [&](const Vec3<S>& x) {
-    return m0.dot(x - v0) >= S(0) && m1.dot(x - v1) >= S(0) && m2.dot(x - v2) >= S(0);
-  };
-  const S sa = n.dot(z.o_a - v0);
-  const S sb = n.dot(z.o_b - v0);
-  if (inside(z.o_a)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
-  if (inside(z.o_b)) f = min_num(f, std::fabs(sb) - z.R_b - rho);  // l = 1
-  if ((sa <= S(0) && sb >= S(0)) || (sa >= S(0) && sb <= S(0))) {  // the axis meets the plane
-    const S den = sa - sb;
-    S l = den != S(0) ? sa / den : S(0);
-    l = l < S(0) ? S(0) : (l > S(1) ? S(1) : l);
-    if (inside(Vec3<S>(z.o_a + l * (z.o_b - z.o_a))))
-      f = min_num(f, -(z.R_a + l * (z.R_b - z.R_a)) - rho);
-  }
-  return std::isnan(f) ? -std::numeric_limits<S>::infinity() : f;
+  return swept_detail::round_cone_triangle_gap_core(z, v0, v1, v2, rho, N, N.norm());
 }
 
 // Rounding slack: collision is declared when gap <= slack (conservative). kappa from
@@ -80,6 +134,27 @@ inline S round_cone_triangle_slack(const DangerZone<S>& z, const Vec3<S>& v0, co
                   v1.template lpNorm<Eigen::Infinity>() + v2.template lpNorm<Eigen::Infinity>() +
                   z.R_a + z.R_b + rho;
   return S(64) * eps<S>() * scale * kappa;
+}
+
+
+// The closed form in one pass (the narrow phase's entry): false if the triangle is not
+// conditioned (the caller keeps GJK), else gap and slack as round_cone_triangle_gap and
+// round_cone_triangle_slack give them (the normal and kappa computed once).
+template <class S>
+inline bool round_cone_triangle_closed_form(const DangerZone<S>& z, const Vec3<S>& v0,
+                                            const Vec3<S>& v1, const Vec3<S>& v2, S rho, S& gap,
+                                            S& slack) {
+  const Vec3<S> e1 = v1 - v0;
+  const Vec3<S> e2 = v2 - v0;
+  const Vec3<S> N = e1.cross(e2);
+  const S nn = N.norm();
+  const S ee = e1.norm() * e2.norm();
+  if (!(nn >= S(kTriangleMinSine) * ee) || !(nn > S(0)) || !is_finite(nn) || !is_finite(ee))
+    return false;  // the test of triangle_closed_form_kappa
+  const S kappa = S(1) + ee / nn;
+  gap = swept_detail::round_cone_triangle_gap_core(z, v0, v1, v2, rho, N, nn);
+  slack = round_cone_triangle_slack(z, v0, v1, v2, rho, kappa);
+  return true;
 }
 
 }  // namespace dz

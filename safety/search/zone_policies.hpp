@@ -151,11 +151,9 @@ struct PairCertificate {
 template <class S>
 bool triangle_closed_form_collides(const DangerZone<S>& z, const ObstacleShape<S>& s,
                                    std::uint32_t& calls, PairCertificate<S>* cert, bool& hit) {
-  const S kappa = triangle_closed_form_kappa(s.a, s.b, s.c);
-  if (!(kappa > S(0))) return false;
+  S gap = S(0), slack = S(0);
+  if (!round_cone_triangle_closed_form(z, s.a, s.b, s.c, s.inflate, gap, slack)) return false;
   calls += kTriangleClosedFormUnits;
-  const S gap = round_cone_triangle_gap(z, s.a, s.b, s.c, s.inflate);
-  const S slack = round_cone_triangle_slack(z, s.a, s.b, s.c, s.inflate, kappa);
   hit = !(gap > slack);  // NaN -> collision
   if (cert != nullptr) {
     cert->lb = hit ? S(0) : gap - slack;
@@ -217,11 +215,10 @@ inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::s
     return g > S(0) ? g : S(0);
   }
   if (closed_form && s.kind == ObstacleKind::Triangle) {
-    const S kappa = triangle_closed_form_kappa(s.a, s.b, s.c);
-    if (kappa > S(0)) {
+    S gap = S(0), slack = S(0);
+    if (round_cone_triangle_closed_form(z, s.a, s.b, s.c, s.inflate, gap, slack)) {
       calls += kTriangleClosedFormUnits;
-      const S g = round_cone_triangle_gap(z, s.a, s.b, s.c, s.inflate) -
-                  round_cone_triangle_slack(z, s.a, s.b, s.c, s.inflate, kappa);
+      const S g = gap - slack;
       return g > S(0) ? g : S(0);
     }
   }

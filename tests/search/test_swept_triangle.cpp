@@ -142,6 +142,153 @@ TEST(SweptTriangle, NonFiniteIsCollision) {
             -std::numeric_limits<D>::infinity());
 }
 
+// Reference of the sixth round's rewrite (issue 12): the previous implementation, kept here
+// verbatim in structure. Its 1-D solver takes the least of g(0), g(1) and g at the clamped
+// stationary point; its edge evaluates the clamped point and the vertex problem both; its
+// triangle solves every edge from scratch and always evaluates the face candidates.
+namespace ref {
+struct M {
+  D value, arg;
+};
+M min1(const Vec3<D>& p, const Vec3<D>& a, D c) {
+  M best{p.norm(), 0};
+  auto eval = [&](D l) {
+    if (!(l >= 0 && l <= 1)) return;
+    const D g = (p + l * a).norm() - c * l;
+    if (g < best.value) best = M{g, l};
+  };
+  eval(1);
+  const D aa = a.squaredNorm();
+  if (aa > 0) {
+    const D l0 = -p.dot(a) / aa;
+    const D k2 = aa - c * c;
+    if (k2 > 0) {
+      const D h = std::fabs(c) * (p + l0 * a).norm() / (std::sqrt(aa) * std::sqrt(k2));
+      const D l = c < 0 ? l0 - h : l0 + h;
+      eval(l < 0 ? 0 : (l > 1 ? 1 : l));
+    }
+  }
+  return best;
+}
+D capsule(const DangerZone<D>& z, const Vec3<D>& ca, const Vec3<D>& cb, D r) {
+  const Vec3<D> p = z.o_a - ca, a = z.o_b - z.o_a, b = cb - ca;
+  const D c = z.R_b - z.R_a, bb = b.squaredNorm();
+  D f;
+  if (!(bb > 0)) {
+    f = min1(p, a, c).value;
+  } else {
+    const Vec3<D> pp = p - (p.dot(b) / bb) * b, ap = a - (a.dot(b) / bb) * b;
+    const M m = min1(pp, ap, c);
+    const D t_free = (p + m.arg * a).dot(b) / bb;
+    const D t = t_free < 0 ? 0 : (t_free > 1 ? 1 : t_free);
+    f = (p + m.arg * a - t * b).norm() - c * m.arg;
+    if (t_free < 0) f = std::fmin(f, min1(p, a, c).value);
+    if (t_free > 1) f = std::fmin(f, min1(Vec3<D>(p - b), a, c).value);
+  }
+  return f - z.R_a - r;
+}
+}  // namespace ref
+
+// Exact minimum of the square by brute force over l with the exact segment distance in t:
+// min over l of (dist(o(l), [ca, cb]) - R(l)) - r, on a grid with its Lipschitz error `err`.
+D brute_capsule(const DangerZone<D>& z, const Vec3<D>& ca, const Vec3<D>& cb, D r, D& err) {
+  const int n = 20000;
+  D best = 1e300;
+  for (int i = 0; i <= n; ++i) {
+    const D l = D(i) / n;
+    const Vec3<D> o = z.o_a + l * (z.o_b - z.o_a);
+    const Vec3<D> e = cb - ca;
+    D t = e.squaredNorm() > 0 ? (o - ca).dot(e) / e.squaredNorm() : 0;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    best = std::fmin(best, (o - ca - t * e).norm() - z.R_a - l * (z.R_b - z.R_a) - r);
+  }
+  err = ((z.o_b - z.o_a).norm() + std::fabs(z.R_b - z.R_a)) / n;
+  return best;
+}
+
+// The one-evaluation 1-D solver and the composed edge are never above the previous
+// implementation's least candidate by more than rounding (a value above it would overestimate
+// the gap: the unsafe direction), and never below the true minimum (brute force). Cases include
+// the adversarial ones of the solver: |c| close to |a| on both sides, the axis through the
+// segment (a kink), a = 0, c = 0 and near-zero axis lengths.
+TEST(SweptTriangle, OneEvaluationSolverMatchesTheReference) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<D> u(-1, 1), p(0, 1);
+  int checked = 0, kinks = 0, borders = 0;
+  for (int k = 0; k < 4000; ++k) {
+    DangerZone<D> z;
+    z.o_a = dz::test::draw3<Vec3<D>>(u, rng);
+    z.o_b = z.o_a + 0.8 * dz::test::draw3<Vec3<D>>(u, rng);
+    z.R_a = 0.3 * p(rng);
+    z.R_b = 0.3 * p(rng);
+    Vec3<D> ca = 0.8 * dz::test::draw3<Vec3<D>>(u, rng);
+    Vec3<D> cb = ca + 0.6 * dz::test::draw3<Vec3<D>>(u, rng);
+    const D len = (z.o_b - z.o_a).norm();
+    switch (k % 8) {
+      case 1: z.R_b = z.R_a + len * (1 + 1e-12 * u(rng)); ++borders; break;  // |c| ~ |a|
+      case 2: z.R_b = z.R_a - len * (1 + 1e-12 * u(rng)); ++borders; break;
+      case 3: ca = z.o_a + 0.3 * (z.o_b - z.o_a); cb = ca + 0.5 * dz::test::draw3<Vec3<D>>(u, rng); ++kinks; break;
+      case 4: z.o_b = z.o_a; break;                                   // a = 0
+      case 5: z.R_b = z.R_a; break;                                   // c = 0
+      case 6: z.o_b = z.o_a + 1e-9 * dz::test::draw3<Vec3<D>>(u, rng); break;
+      case 7: cb = ca; break;                                         // sphere
+      default: break;
+    }
+    const D r = 0.05 * p(rng);
+    const D scale = 64 * std::numeric_limits<D>::epsilon() *
+                    (1 + z.o_a.lpNorm<Eigen::Infinity>() + z.o_b.lpNorm<Eigen::Infinity>() +
+                     ca.lpNorm<Eigen::Infinity>() + cb.lpNorm<Eigen::Infinity>() + z.R_a + z.R_b + r);
+    // 1-D solver alone, against the three-candidate reference.
+    const Vec3<D> q = z.o_a - ca, a = z.o_b - z.o_a;
+    const D c = z.R_b - z.R_a;
+    const D one = swept_detail::min_norm_minus_linear(q, a, c).value;
+    EXPECT_LE(one, ref::min1(q, a, c).value + scale) << k;
+    // The edge (the t-reduced problem or its vertex) against the reference and brute force.
+    const D cf = round_cone_capsule_gap(z, ca, cb, r);
+    EXPECT_LE(cf, ref::capsule(z, ca, cb, r) + scale) << k;
+    D err = 0;
+    const D bf = brute_capsule(z, ca, cb, r, err);
+    EXPECT_LE(cf, bf + scale) << k;
+    EXPECT_GE(cf, bf - err - scale) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4000);
+  EXPECT_GT(kinks, 400);
+  EXPECT_GT(borders, 900);
+}
+
+// The triangle composition (shared vertex problems, the face skipped under the plane bound) is
+// never above the composition of the previous implementation: three independent edges plus
+// every face candidate.
+TEST(SweptTriangle, SharedVertexProblemsAndFaceSkipMatchTheFullComposition) {
+  std::mt19937 rng(32);
+  int checked = 0, skipped_face_lower = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Tri c = random_tri(rng, k);
+    if (!(triangle_closed_form_kappa(c.v0, c.v1, c.v2) > 0)) continue;
+    ++checked;
+    D full = ref::capsule(c.z, c.v0, c.v1, c.rho);
+    full = std::fmin(full, ref::capsule(c.z, c.v1, c.v2, c.rho));
+    full = std::fmin(full, ref::capsule(c.z, c.v2, c.v0, c.rho));
+    const D edges = full;
+    D err = 0;
+    const D bf = brute_gap(c, err);
+    full = std::fmin(full, bf);  // the face candidates are within the brute force's grid
+    const D cf = round_cone_triangle_gap(c.z, c.v0, c.v1, c.v2, c.rho);
+    const D sl = round_cone_triangle_slack(c.z, c.v0, c.v1, c.v2, c.rho,
+                                           triangle_closed_form_kappa(c.v0, c.v1, c.v2));
+    EXPECT_LE(cf, full + sl) << k;
+    EXPECT_GE(cf, bf - err - sl) << k;
+    if (cf < edges - 1e-9) ++skipped_face_lower;  // the face term decided it
+    D gap = 0, slack = 0;
+    ASSERT_TRUE(round_cone_triangle_closed_form(c.z, c.v0, c.v1, c.v2, c.rho, gap, slack));
+    EXPECT_EQ(gap, cf) << k;
+    EXPECT_EQ(slack, sl) << k;
+  }
+  EXPECT_GT(checked, 2500);
+  EXPECT_GT(skipped_face_lower, 300);  // the face is still evaluated where it matters
+}
+
 }  // namespace
 
 namespace {
