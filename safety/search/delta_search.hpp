@@ -155,8 +155,8 @@ inline float round_up_to_float(S x) {
 }
 template <class S>
 struct PairBounds {
-  FreeBound* free;  // pair j free for k < free[j].kfree (-1: no certificate)
-  float* kcoll;     // pair j collides for k >= kcoll[j] (+inf: no certificate)
+  FreeBound* free;  // pair j free for k < free[j].kfree (0: no certificate; every k is > 0)
+  float* kcoll;     // pair j collides for k >= kcoll[j] > 0 (0: no certificate)
   S growth;         // G of the link (> 0 for a moving link; 0: the zone does not grow)
   S slack;          // rounding slack of the zones of this link (at its largest scale)
 };
@@ -183,8 +183,13 @@ template <class S>
 inline void certify_collision(PairBounds<S>& pb, std::size_t j, S k, S depth) {
   const S m = depth - pb.slack;
   const S kc = (m > S(0) && pb.growth > S(0)) ? k - m / pb.growth : k;
-  const float f = round_up_to_float(kc);
-  if (f < pb.kcoll[j]) pb.kcoll[j] = f;
+  float f = round_up_to_float(kc);
+  if (!(f == f)) return;  // NaN never stored
+  // Stored bounds are > 0, since 0 encodes "none": a bound <= 0 (the pair collides at every
+  // scale) is stored as the smallest normal float, a weaker but still true statement.
+  if (!(f >= std::numeric_limits<float>::min())) f = std::numeric_limits<float>::min();
+  const float old = pb.kcoll[j];
+  if (old == 0.0f || f < old) pb.kcoll[j] = f;
 }
 
 // zone_collides with the certified bounds: a pair proven free (or colliding) at k needs no test;
@@ -202,7 +207,8 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
                              PairBounds<S>& pb, std::uint32_t& narrow, Prepare&& prepared) {
   bool invalid = false;
   auto pair_collides = [&](std::size_t j) {
-    if (S(pb.kcoll[j]) <= k) return true;  // proven colliding (nested zones)
+    const float kc = pb.kcoll[j];
+    if (kc > 0.0f && S(kc) <= k) return true;  // proven colliding (nested zones; 0: none)
     if (k < S(pb.free[j].kfree)) return false;  // proven free
     if (!prepared()) {
       invalid = true;
@@ -363,7 +369,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       continue;
     }
     if (warm) {
-      for (std::size_t j = 0; j < set.size(); ++j) cur_tab[j] = WarmEntry::none();  // bound: kMaxShapes
+      zero_entries(cur_tab, set.size());  // WarmEntry::none() for every shape
       zone.set_warm(cur_tab);
     }
     // Candidates: obstacles that may touch the largest zone searched (nested methods only).
@@ -406,10 +412,8 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     if constexpr (Zone::kCertified) {
       pb.growth = Zone::growth(l);
       pb.slack = S(2) * zone.rounding_slack();  // zone at hi0: the largest of this link
-      for (std::size_t j = 0; j < set.size(); ++j) {  // bound: kMaxShapes
-        cur_kfree[j] = FreeBound{-1.0f, 0.0f};
-        ws.kcoll[j] = std::numeric_limits<float>::infinity();
-      }
+      zero_entries(cur_kfree, set.size());  // FreeBound{0, 0}: none
+      zero_entries(ws.kcoll, set.size());   // 0: none
     }
     // One zone test at scale k; every status but Ok is a collision (fail safe).
     const bool certified =  // NaN slack: plain tests
@@ -542,9 +546,18 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         for (std::size_t g = 0; g < set.cluster_count(); ++g)  // bound: kMaxObstacleClusters
           ws.cluster_gap[g] = lower_bound_to_float(zone.gap_lower_bound(set.cluster_bound(g)));
       }
-      for (std::size_t m = 0; m < set.size() && sep > S(0); ++m) {  // bound: kMaxShapes
-        const std::size_t j = (j0 + m) % set.size();
-        if (clustered && S(ws.cluster_gap[j / kObstacleClusterSize]) >= sep) continue;
+      // Shapes j0, j0 + 1, ..., n - 1, 0, ..., j0 - 1. A cluster whose gap already reaches sep is
+      // passed whole (sep only decreases, so each of its remaining members would be skipped).
+      std::size_t j = j0;
+      for (std::size_t m = 0; m < set.size() && sep > S(0); ++m, j = j + 1 == set.size() ? 0 : j + 1) {  // bound: kMaxShapes
+        if (clustered && S(ws.cluster_gap[j / kObstacleClusterSize]) >= sep) {
+          const std::size_t end = set.cluster_end(j / kObstacleClusterSize);  // > j
+          const std::size_t stop = j0 > j ? j0 : set.size();  // the end of this lap
+          const std::size_t skip = (end < stop ? end : stop) - j;  // >= 1
+          m += skip - 1;
+          j += skip - 1;
+          continue;
+        }
         if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
         if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
         // The link's certified free bounds (certified_distance) prune as well.

@@ -24,9 +24,13 @@ namespace dz {
 // over the set (validate, broad phase setup) is O(kMaxShapes + kMaxObstacleVertices).
 
 // Input domain (docs/safety-domain.md): every coordinate |x_i| <= kMaxCoordinate.
+// Per component, so that NaN anywhere gives false: Eigen's lpNorm<Infinity>() (a maxCoeff) drops
+// a NaN in the second or third component, e.g. (1, NaN, 2) -> 2 (measured; the caller must not
+// rely on it for NaN). Three compares are also cheaper than the vectorised reduction.
 template <class S>
 inline bool in_coordinate_domain(const Vec3<S>& p) {
-  return p.template lpNorm<Eigen::Infinity>() <= S(kMaxCoordinate);  // NaN -> false
+  const S m = S(kMaxCoordinate);
+  return std::fabs(p.x()) <= m && std::fabs(p.y()) <= m && std::fabs(p.z()) <= m;
 }
 
 enum class ObstacleKind : std::uint8_t { Point, Sphere, Capsule, Triangle, Polytope };
@@ -187,28 +191,17 @@ class ObstacleSet {
   }
 
   // Structural re-check of the whole set (guards against corrupted storage). O(n + vertices).
+  // Per shape, a fast conjunction first (shape_ok); only a shape that fails it is re-checked
+  // in detail for its status (shape_status).
   Status validate() const {
     if (status_ != Status::Ok) return status_;
     if (n_ > kCapacity || n_vertices_ > kVertexCapacity) return Status::CapacityExceeded;
     if (!is_finite(touch_tol_)) return Status::NonFinite;
+    const S cap = radius_cap();
     for (std::size_t i = 0; i < n_; ++i) {  // bound: kMaxShapes
-      const ObstacleShape<S>& s = shapes_[i];
-      if (!all_finite<S>(s.a, s.b, s.c, s.radius, s.inflate, s.bound.c, s.bound.r))
-        return Status::NonFinite;
-      if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
-      if (!(s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>()))  // NaN too
-        return Status::InternalMismatch;
-      if (!in_coordinate_domain(s.a) || !in_coordinate_domain(s.b) || !in_coordinate_domain(s.c) ||
-          s.radius > radius_cap() || s.inflate > radius_cap())
-        return Status::OutOfRange;
-      if (s.kind == ObstacleKind::Polytope) {
-        if (s.count == 0 || s.count > kMaxPolytopeVertices ||
-            std::size_t(s.first) + std::size_t(s.count) > n_vertices_)
-          return Status::InvalidArgument;
-      } else if (s.kind != ObstacleKind::Point && s.kind != ObstacleKind::Sphere &&
-                 s.kind != ObstacleKind::Capsule && s.kind != ObstacleKind::Triangle) {
-        return Status::InvalidArgument;
-      }
+      if (shape_ok(shapes_[i], cap)) continue;
+      const Status st = shape_status(shapes_[i], cap);
+      return st != Status::Ok ? st : Status::InternalMismatch;  // the two checks disagree
     }
     for (std::size_t i = 0; i < n_vertices_; ++i) {  // bound: kMaxObstacleVertices
       if (!is_finite(pool_[i])) return Status::NonFinite;
@@ -222,6 +215,42 @@ class ObstacleSet {
   }
 
  private:
+  // shape_status(s, cap) == Ok exactly when this holds, without its separate finiteness test of
+  // the vertices, radius and inflation: a vertex in the coordinate domain is finite (NaN fails a
+  // comparison of in_coordinate_domain), so is a radius or an inflation in [0, cap]. bound.c is
+  // tested on its own (|bound.c|_inf of Eigen can drop a NaN component).
+  bool shape_ok(const ObstacleShape<S>& s, S cap) const {
+    const bool kind_ok =
+        s.kind == ObstacleKind::Polytope
+            ? (s.count != 0 && s.count <= kMaxPolytopeVertices &&
+               std::size_t(s.first) + std::size_t(s.count) <= n_vertices_)
+            : (s.kind == ObstacleKind::Point || s.kind == ObstacleKind::Sphere ||
+               s.kind == ObstacleKind::Capsule || s.kind == ObstacleKind::Triangle);
+    return in_coordinate_domain(s.a) && in_coordinate_domain(s.b) && in_coordinate_domain(s.c) &&
+           s.radius >= S(0) && s.radius <= cap && s.inflate >= S(0) && s.inflate <= cap &&
+           s.bound.r >= S(0) && all_finite<S>(s.bound.c, s.bound.r) &&
+           s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>() && kind_ok;
+  }
+  // The detailed per-shape check, with the status of the first failure.
+  Status shape_status(const ObstacleShape<S>& s, S cap) const {
+    if (!all_finite<S>(s.a, s.b, s.c, s.radius, s.inflate, s.bound.c, s.bound.r))
+      return Status::NonFinite;
+    if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
+    if (!(s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>()))  // NaN too
+      return Status::InternalMismatch;
+    if (!in_coordinate_domain(s.a) || !in_coordinate_domain(s.b) || !in_coordinate_domain(s.c) ||
+        s.radius > cap || s.inflate > cap)
+      return Status::OutOfRange;
+    if (s.kind == ObstacleKind::Polytope) {
+      if (s.count == 0 || s.count > kMaxPolytopeVertices ||
+          std::size_t(s.first) + std::size_t(s.count) > n_vertices_)
+        return Status::InvalidArgument;
+    } else if (s.kind != ObstacleKind::Point && s.kind != ObstacleKind::Sphere &&
+               s.kind != ObstacleKind::Capsule && s.kind != ObstacleKind::Triangle) {
+      return Status::InvalidArgument;
+    }
+    return Status::Ok;
+  }
   Status add_triangle_impl(const Vec3<S>& v0, const Vec3<S>& v1, const Vec3<S>& v2, S margin,
                            int index) {
     ObstacleShape<S> s;

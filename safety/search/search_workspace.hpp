@@ -7,6 +7,8 @@
 // concurrent caller (not shared between threads / interrupt levels).
 #pragma once
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "safety/core/capacities.hpp"
 #include "safety/search/obstacle_set.hpp"
@@ -18,9 +20,24 @@ namespace dz {
 // distance lower bound d (minus rounding slack), the pair is free for k < kfree = kcert + d / G,
 // and its distance is at least G (kfree - max(k, kcert)) for k < kfree (nested zones below kcert).
 struct FreeBound {
-  float kfree;  // -1: none
+  float kfree;  // 0: none (every zone scale searched is > 0); all-zero bytes reset the table
   float kcert;
 };
+
+// Resets n <= kMaxShapes entries of a per-shape table to all-zero bytes, which is the "none"
+// value of every table here (IEEE +0.0f, stamp 0): memset instead of a loop per entry. In
+// chunks of kZeroChunkBytes: below glibc's rep-stosb threshold (2 KiB) its memset stays on
+// vector stores, which valgrind counts as the hardware executes them (it counts every
+// iteration of a rep stosb as one instruction). Bound: kMaxShapes * sizeof(T) / kZeroChunkBytes.
+inline constexpr std::size_t kZeroChunkBytes = 1024;
+template <class T>
+inline void zero_entries(T* p, std::size_t n) {
+  static_assert(std::is_trivially_copyable<T>::value, "memset needs a trivially copyable type");
+  unsigned char* b = reinterpret_cast<unsigned char*>(p);
+  const std::size_t bytes = (n < kMaxShapes ? n : kMaxShapes) * sizeof(T);
+  for (std::size_t off = 0; off < bytes; off += kZeroChunkBytes)  // bound: see above
+    std::memset(b + off, 0, bytes - off < kZeroChunkBytes ? bytes - off : kZeroChunkBytes);
+}
 
 struct SearchWorkspace {
   // [0] the link being searched, [1] the link with the smallest bisection result so far.

@@ -32,19 +32,23 @@ namespace dz {
 // its certified lower bound (rounded down to float) and the stamp of the query that produced it.
 // run_search keeps two tables of kMaxShapes entries (2 x 512 x 20 B = 20 KiB) in the caller's
 // SearchWorkspace (search_workspace.hpp), not on its stack.
-using WarmAxis = Eigen::Matrix<float, 3, 1>;
 // Default construction leaves the entry uninitialised (a workspace on the stack costs no
-// initialisation); the search resets every entry to none() before it reads it.
+// initialisation); the search resets every entry to none() before it reads it. none() is all
+// zero bytes (IEEE +0.0f, stamp 0), so a table is reset with one memset (zero_entries).
 struct WarmEntry {
-  WarmAxis axis;             // zero = none (cold start)
+  float axis[3];             // zero = none (cold start)
   float lb;                  // certified lower bound of the distance at query `stamp`
   std::uint32_t stamp;       // 0 = none
-  static WarmEntry none() {
-    WarmEntry e;
-    e.axis.setZero();
-    e.lb = 0.0f;
-    e.stamp = 0;
-    return e;
+  static WarmEntry none() { return WarmEntry{{0.0f, 0.0f, 0.0f}, 0.0f, 0}; }
+  template <class S>
+  Vec3<S> axis_as() const {
+    return Vec3<S>(static_cast<S>(axis[0]), static_cast<S>(axis[1]), static_cast<S>(axis[2]));
+  }
+  template <class S>
+  void set_axis(const Vec3<S>& a) {
+    axis[0] = static_cast<float>(a.x());
+    axis[1] = static_cast<float>(a.y());
+    axis[2] = static_cast<float>(a.z());
   }
 };
 // Round a non-negative lower bound down to float (stays a lower bound).
@@ -187,12 +191,12 @@ inline bool cone_collides(const DangerZone<S>& z, const ObstacleSet<S>& set, std
   if (warm == nullptr) {
     g = gjk_intersect<S>(z, ObstacleView<S>{&set, j});
   } else {
-    const Vec3<S> guess = warm->axis.template cast<S>();
+    const Vec3<S> guess = warm->axis_as<S>();
     g = gjk_intersect<S>(z, ObstacleView<S>{&set, j}, guess);
   }
   calls += g.support_calls;
   if (warm != nullptr && !gjk_collides(g)) {
-    warm->axis = g.axis.template cast<float>();
+    warm->set_axis(g.axis);
     warm->lb = lower_bound_to_float(gjk_separation(g));
     warm->stamp = stamp;
   }
@@ -222,7 +226,7 @@ inline S cone_distance(const DangerZone<S>& z, const ObstacleSet<S>& set, std::s
       return g > S(0) ? g : S(0);
     }
   }
-  const Vec3<S> guess = warm != nullptr ? Vec3<S>(warm->axis.template cast<S>()) : Vec3<S>::Zero();
+  const Vec3<S> guess = warm != nullptr ? warm->axis_as<S>() : Vec3<S>(Vec3<S>::Zero());
   const GjkResult<S> g = gjk_distance<S>(z, ObstacleView<S>{&set, j}, guess, stop_gap);
   calls += g.support_calls;
   return gjk_separation(g);

@@ -389,6 +389,45 @@ void touch_tolerance_case() {
 TEST(StickyObstacleErrors, TouchToleranceBelowGjkRefusedDouble) { touch_tolerance_case<double>(); }
 TEST(StickyObstacleErrors, TouchToleranceBelowGjkRefusedFloat) { touch_tolerance_case<float>(); }
 
+// Corrupted storage (issue 12, sixth round): validate() has a fast per-shape conjunction; a NaN
+// in ANY component of a stored vector must still be found. Eigen's lpNorm<Infinity>() drops a
+// NaN in the second and third components ((1, NaN, 2) -> 2), so a domain test built on it would
+// pass such a vertex; the shape is modified through its (non-const) storage.
+template <class S>
+void corrupted_component_case() {
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_FALSE(in_coordinate_domain(Vec3<S>(S(1), nan, S(2))));
+  EXPECT_FALSE(in_coordinate_domain(Vec3<S>(S(1), S(2), nan)));
+  int cases = 0;
+  for (int field = 0; field < 4; ++field) {
+    for (int comp = 0; comp < 3; ++comp) {
+      auto set = std::make_unique<ObstacleSet<S>>();
+      ASSERT_EQ(set->add_triangle(Vec3<S>(S(1), S(0), S(1)), Vec3<S>(S(1.2), S(0), S(1)),
+                                  Vec3<S>(S(1), S(0.2), S(1)), S(0.01)),
+                Status::Ok);
+      ASSERT_EQ(set->add_capsule(Vec3<S>(S(0.5), S(0.5), S(1)), Vec3<S>(S(0.5), S(0.6), S(1)),
+                                 S(0.1)),
+                Status::Ok);
+      ASSERT_EQ(set->validate(), Status::Ok);
+      auto& sh = const_cast<ObstacleShape<S>&>(set->shape(std::size_t(field % 2)));
+      Vec3<S>* v[4] = {&sh.a, &sh.b, &sh.c, &sh.bound.c};
+      (*v[field])[comp] = nan;
+      EXPECT_EQ(set->validate(), Status::NonFinite) << "field " << field << " component " << comp;
+      Chain<S> chain;
+      ASSERT_EQ(make_preset(Preset::ComauSmartSix, chain), Status::Ok);
+      JV<S> q = JV<S>::Zero(), qd = JV<S>::Zero();
+      qd[0] = S(1);
+      const DeltaResult<S> r = delta_search(chain, q, qd, *set, constant_cfg<S>(ZoneMethod::Analytic));
+      EXPECT_EQ(r.status, Status::NonFinite);
+      EXPECT_EQ(r.delta, S(0));
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 12);
+}
+TEST(StickyObstacleErrors, NanInAnyStoredComponentIsFoundDouble) { corrupted_component_case<double>(); }
+TEST(StickyObstacleErrors, NanInAnyStoredComponentIsFoundFloat) { corrupted_component_case<float>(); }
+
 // ---------------------------------------------------------------------------------------------
 // SpinningThickLink
 // ---------------------------------------------------------------------------------------------
