@@ -30,26 +30,67 @@ struct Min1 {
   S arg;
 };
 
+// Scalar 3-vector of the closed forms' inner loops (issue 12, sixth round): plain components, so
+// each operation is its three scalar operations in a fixed order (x, then y, then z), on the
+// host as on the target's scalar FPU, without the packet shuffles of Eigen's 3-vectors.
+template <class S>
+struct P3 {
+  S x, y, z;
+};
+template <class S>
+inline P3<S> p3(const Vec3<S>& v) {
+  return P3<S>{v.x(), v.y(), v.z()};
+}
+template <class S>
+inline P3<S> operator+(const P3<S>& a, const P3<S>& b) {
+  return P3<S>{a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class S>
+inline P3<S> operator-(const P3<S>& a, const P3<S>& b) {
+  return P3<S>{a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class S>
+inline P3<S> operator*(S s, const P3<S>& a) {
+  return P3<S>{s * a.x, s * a.y, s * a.z};
+}
+template <class S>
+inline S dot(const P3<S>& a, const P3<S>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class S>
+inline P3<S> cross(const P3<S>& a, const P3<S>& b) {
+  return P3<S>{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class S>
+inline S norm(const P3<S>& a) {
+  return std::sqrt(dot(a, a));
+}
+
 // min over l in [0,1] of g(l) = |p + l a| - c l  (exact up to rounding; g is convex).
 // g is convex, so its minimum on [0,1] is at its minimiser over R clamped to [0,1], and g is
 // evaluated there only (issue 12, sixth round: one norm instead of three): for |c| < |a| the one
 // stationary point below; for |c| >= |a| g is monotone (|q.a|/|q| <= |a| <= |c|), nonincreasing
 // for c > 0 (l = 1), nondecreasing for c <= 0 (l = 0). The value is g at a feasible point.
 template <class S>
-inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
+inline Min1<S> min_norm_minus_linear(const P3<S>& p, const P3<S>& a, S c) {
   S l = c > S(0) ? S(1) : S(0);  // monotone case (and a = 0)
-  const S aa = a.squaredNorm();
+  const S aa = dot(a, a);
   const S k2 = aa - c * c;  // g'(l) = q.a/|q| - c has a root only if |c| < |a|
   if (aa > S(0) && k2 > S(0)) {
-    const S l0 = -p.dot(a) / aa;  // closest axis point to the origin (the kink when q = 0)
+    const S l0 = -dot(p, a) / aa;  // closest axis point to the origin (the kink when q = 0)
     // q = perp + (l - l0) a, so g'(l) = (l - l0)|a|^2/|q| - c vanishes only on c's side of l0:
-    // the one root l0 + sign(c) h, the minimiser of the convex g over R.
-    const Vec3<S> perp = p + l0 * a;  // component of p orthogonal to a
-    const S h = std::fabs(c) * perp.norm() / std::sqrt(aa * k2);
+    // the one root l0 + sign(c) h, the minimiser of the convex g over R. (aa k2 underflows only
+    // for |a| below ~1e-150 (float: 1e-19), where any l is within rounding of the minimum.)
+    const P3<S> perp = p + l0 * a;  // component of p orthogonal to a
+    const S h = std::fabs(c) * norm(perp) / std::sqrt(aa * k2);
     const S r = c < S(0) ? l0 - h : l0 + h;
     l = r > S(0) ? (r < S(1) ? r : S(1)) : S(0);  // NaN -> 0 (the value then stays NaN-free)
   }
-  return Min1<S>{(p + l * a).norm() - c * l, l};
+  return Min1<S>{norm(p + l * a) - c * l, l};
+}
+template <class S>
+inline Min1<S> min_norm_minus_linear(const Vec3<S>& p, const Vec3<S>& a, S c) {
+  return min_norm_minus_linear(p3(p), p3(a), c);
 }
 
 }  // namespace swept_detail

@@ -50,14 +50,15 @@ namespace swept_detail {
 // result is bit-identical to evaluating them (issue 12, sixth round).
 template <class S>
 inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
-                                      const Vec3<S>& v2, S rho, const Vec3<S>& N, S nn) {
+                                      const Vec3<S>& v2, S rho, const Vec3<S>& N3, S nn) {
   constexpr S kInf = std::numeric_limits<S>::infinity();
   if (!all_finite<S>(z.o_a, z.o_b, z.R_a, z.R_b, v0, v1, v2, rho) || !(nn > S(0)))
     return -kInf;  // fail safe: collision (min_num would drop NaN); precondition violated
-  const Vec3<S>* const v[3] = {&v0, &v1, &v2};
-  const Vec3<S> a = z.o_b - z.o_a;
+  const P3<S> v[3] = {p3(v0), p3(v1), p3(v2)};
+  const P3<S> oa = p3(z.o_a), ob = p3(z.o_b);
+  const P3<S> a = ob - oa;
   const S c = z.R_b - z.R_a;
-  const Vec3<S> P[3] = {z.o_a - v0, z.o_a - v1, z.o_a - v2};  // o_a - v_i
+  const P3<S> P[3] = {oa - v[0], oa - v[1], oa - v[2]};  // o_a - v_i
   S vertex[3] = {kInf, kInf, kInf};
   bool solved[3] = {false, false, false};
   auto vertex_value = [&](int i) {
@@ -70,12 +71,12 @@ inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0,
   S f = kInf;
   for (int i = 0; i < 3; ++i) {  // bound: the 3 edges [v_i, v_j]
     const int j = i == 2 ? 0 : i + 1;
-    const Vec3<S> b = *v[j] - *v[i];
-    const S bb = b.squaredNorm();
-    const S pb = P[i].dot(b);
-    const S ab = a.dot(b);
-    const Vec3<S> pp = P[i] - (pb / bb) * b;  // t eliminated by projecting
-    const Vec3<S> ap = a - (ab / bb) * b;
+    const P3<S> b = v[j] - v[i];
+    const S bb = dot(b, b);
+    const S pb = dot(P[i], b);
+    const S ab = dot(a, b);
+    const P3<S> pp = P[i] - (pb / bb) * b;  // t eliminated by projecting
+    const P3<S> ap = a - (ab / bb) * b;
     const Min1<S> m = min_norm_minus_linear(pp, ap, c);
     const S t_free = (pb + m.arg * ab) / bb;
     S fe;
@@ -84,30 +85,30 @@ inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0,
     else if (t_free > S(1))
       fe = vertex_value(j);  // the edge t = 1
     else
-      fe = (P[i] + m.arg * a - t_free * b).norm() - c * m.arg;  // NaN t_free: NaN
+      fe = norm(P[i] + m.arg * a - t_free * b) - c * m.arg;  // NaN t_free: NaN
     const S ge = fe - z.R_a - rho;
     if (!(ge == ge)) return -kInf;  // NaN (bb = 0 from an underflow): collision
     f = ge < f ? ge : f;
   }
-  const Vec3<S> n = N / nn;
-  const S sa = n.dot(P[0]);          // n.(o_a - v0)
-  const S sb = n.dot(z.o_b - v0);
+  const P3<S> N = p3(N3);
+  const P3<S> n = P3<S>{N.x / nn, N.y / nn, N.z / nn};
+  const S sa = dot(n, P[0]);      // n.(o_a - v0)
+  const S sb = dot(n, ob - v[0]);  // n.(o_b - v0)
   const bool crosses = (sa <= S(0) && sb >= S(0)) || (sa >= S(0) && sb <= S(0));
   const S plane = min_num(std::fabs(sa) - z.R_a, std::fabs(sb) - z.R_b) - rho;
   if (crosses || !(plane >= f)) {
     // Inward edge normals (N x edge): x projects into T iff all three are >= 0.
-    const Vec3<S> m0 = N.cross(v1 - v0), m1 = N.cross(v2 - v1), m2 = N.cross(v0 - v2);
-    auto inside = [&](const Vec3<S>& x) {
-      return m0.dot(x - v0) >= S(0) && m1.dot(x - v1) >= S(0) && m2.dot(x - v2) >= S(0);
+    const P3<S> m0 = cross(N, v[1] - v[0]), m1 = cross(N, v[2] - v[1]), m2 = cross(N, v[0] - v[2]);
+    auto inside = [&](const P3<S>& x) {
+      return dot(m0, x - v[0]) >= S(0) && dot(m1, x - v[1]) >= S(0) && dot(m2, x - v[2]) >= S(0);
     };
-    if (inside(z.o_a)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
-    if (inside(z.o_b)) f = min_num(f, std::fabs(sb) - z.R_b - rho);  // l = 1
+    if (inside(oa)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
+    if (inside(ob)) f = min_num(f, std::fabs(sb) - z.R_b - rho);  // l = 1
     if (crosses) {  // the axis meets the plane
       const S den = sa - sb;
       S l = den != S(0) ? sa / den : S(0);
       l = l < S(0) ? S(0) : (l > S(1) ? S(1) : l);
-      if (inside(Vec3<S>(z.o_a + l * a)))
-        f = min_num(f, -(z.R_a + l * c) - rho);
+      if (inside(oa + l * a)) f = min_num(f, -(z.R_a + l * c) - rho);
     }
   }
   return std::isnan(f) ? -kInf : f;
