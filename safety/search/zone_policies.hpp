@@ -62,14 +62,19 @@ inline float lower_bound_to_float(S lb) {
 
 namespace search_detail {
 
-// Distance from p to segment [a, b].
+// Distance from p to the segment a + t ab, t in [0, 1], with l2 = |ab|^2 given (a zone tests one
+// segment against many spheres: ab and l2 are computed once per zone, AnalyticZone::prepare).
 template <class S>
-inline S point_segment_distance(const Vec3<S>& p, const Vec3<S>& a, const Vec3<S>& b) {
-  const Vec3<S> ab = b - a;
-  const S l2 = ab.squaredNorm();
+inline S point_segment_distance(const Vec3<S>& p, const Vec3<S>& a, const Vec3<S>& ab, S l2) {
   S t = l2 > S(0) ? (p - a).dot(ab) / l2 : S(0);
   t = t < S(0) ? S(0) : (t > S(1) ? S(1) : t);
   return (p - (a + t * ab)).norm();
+}
+// Distance from p to segment [a, b] (the same operations).
+template <class S>
+inline S point_segment_distance(const Vec3<S>& p, const Vec3<S>& a, const Vec3<S>& b) {
+  const Vec3<S> ab = b - a;
+  return point_segment_distance(p, a, ab, S(ab.squaredNorm()));
 }
 
 // Conservative "capsule [a,b] of radius rho may touch sphere (c, r)": rejects only when the
@@ -90,20 +95,14 @@ inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
   return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
 }
-// Same margin with the zone's part of the rounding scale precomputed:
-// zone_scale = 1 + |a|_inf + |b|_inf + rho (the slack is then rounded differently, still 64 eps).
+// Same margin with the zone's part of the rounding scale precomputed,
+// zone_scale = 1 + |a|_inf + |b|_inf + rho (the slack is then rounded differently, still 64 eps),
+// the sphere's |c|_inf given (c_inf) and the segment prepared (a, ab = b - a, l2 = |ab|^2:
+// point_segment_distance above).
 template <class S>
-inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone_scale,
-                               const BoundingSphere<S>& s) {
-  const S d = point_segment_distance(s.c, a, b);
-  const S scale = zone_scale + s.c.template lpNorm<Eigen::Infinity>() + s.r;
-  const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
-  return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
-}
-template <class S>
-inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho, S zone_scale,
+inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& ab, S l2, S rho, S zone_scale,
                                const BoundingSphere<S>& s, S c_inf) {
-  const S d = point_segment_distance(s.c, a, b);
+  const S d = point_segment_distance(s.c, a, ab, l2);
   const S scale = zone_scale + c_inf + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
   return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
@@ -118,6 +117,13 @@ inline bool capsule_may_touch_sphere(const Vec3<S>& a, const Vec3<S>& b, S rho,
 template <class S>
 inline S capsule_sphere_gap(const Vec3<S>& a, const Vec3<S>& b, S rho, const BoundingSphere<S>& s) {
   const S g = point_segment_distance(s.c, a, b) - rho - s.r;
+  return (g > S(0) && is_finite(g)) ? g : S(0);  // overflow -> 0 (never prunes)
+}
+// Same with the segment prepared (a, ab = b - a, l2 = |ab|^2).
+template <class S>
+inline S capsule_sphere_gap(const Vec3<S>& a, const Vec3<S>& ab, S l2, S rho,
+                            const BoundingSphere<S>& s) {
+  const S g = point_segment_distance(s.c, a, ab, l2) - rho - s.r;
   return (g > S(0) && is_finite(g)) ? g : S(0);  // overflow -> 0 (never prunes)
 }
 
@@ -312,11 +318,15 @@ struct AnalyticZone {
     const Status st = search_detail::scaled_zone(l, k, v_norm[0], v_norm[1], z, oa_inf, ob_inf);
     rho = max_num(z.R_a, z.R_b);
     broad_scale = S(1) + oa_inf + ob_inf + rho;
+    axis = z.o_b - z.o_a;
+    axis_l2 = axis.squaredNorm();
     return st;
   }
+  Vec3<S> axis{Vec3<S>::Zero()};  // o_b - o_a and its squared length (the broad tests' segment)
+  S axis_l2{0};
   bool may_touch(const BoundingSphere<S>& b) const { return !(broad_margin(b) > S(0)); }
   S gap_lower_bound(const BoundingSphere<S>& b) const {
-    return search_detail::capsule_sphere_gap(z.o_a, z.o_b, rho, b);
+    return search_detail::capsule_sphere_gap(z.o_a, axis, axis_l2, rho, b);
   }
   bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls) const {
     return search_detail::cone_collides(z, set, j, closed_form, calls,
@@ -328,10 +338,12 @@ struct AnalyticZone {
   static S growth(const LinkState<S>& l) { return search_detail::round_cone_growth(l); }
   // Broad test with its certified margin (> 0: no contact, the distance exceeds it).
   S broad_margin(const BoundingSphere<S>& b) const {
-    return search_detail::capsule_sphere_margin(z.o_a, z.o_b, rho, broad_scale, b);
+    return search_detail::capsule_sphere_margin(z.o_a, axis, axis_l2, rho, broad_scale, b,
+                                                S(b.c.template lpNorm<Eigen::Infinity>()));
   }
   S broad_margin(const ObstacleShape<S>& s) const {
-    return search_detail::capsule_sphere_margin(z.o_a, z.o_b, rho, broad_scale, s.bound, s.bound_scale);
+    return search_detail::capsule_sphere_margin(z.o_a, axis, axis_l2, rho, broad_scale, s.bound,
+                                                s.bound_scale);
   }
   bool collides(const ObstacleSet<S>& set, std::size_t j, std::uint32_t& calls,
                 search_detail::PairCertificate<S>& cert) const {
