@@ -155,7 +155,7 @@ inline float round_up_to_float(S x) {
 }
 template <class S>
 struct PairBounds {
-  FreeBound* free;  // pair j free for k < free[j].kfree (0: no certificate; every k is > 0)
+  FreeBound* free;  // pair j free for k < free[j].kfree > 0 (0: no certificate)
   float* kcoll;     // pair j collides for k >= kcoll[j] > 0 (0: no certificate)
   S growth;         // G of the link (> 0 for a moving link; 0: the zone does not grow)
   S slack;          // rounding slack of the zones of this link (at its largest scale)
@@ -209,7 +209,7 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
   auto pair_collides = [&](std::size_t j) {
     const float kc = pb.kcoll[j];
     if (kc > 0.0f && S(kc) <= k) return true;  // proven colliding (nested zones; 0: none)
-    if (k < S(pb.free[j].kfree)) return false;  // proven free
+    if (k < S(pb.free[j].kfree)) return false;  // proven free; 0 = none, since k >= 0
     if (!prepared()) {
       invalid = true;
       return true;
@@ -236,7 +236,7 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
       if (!invalid) hit = int(j);
       return true;
     }
-    if (S(pb.free[j].kfree) > k_keep) {  // free for every later test of this link
+    if (S(pb.free[j].kfree) > k_keep) {  // free for every later test of this link (0: none)
       cand[c] = cand[n_cand - 1];
       cand[n_cand - 1] = static_cast<std::uint16_t>(j);
       --n_cand;
@@ -375,6 +375,10 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // Candidates: obstacles that may touch the largest zone searched (nested methods only).
     std::size_t n_cand = 0;
     const S k_hi0 = law.zone_scale(hi0) / beta[i];
+    // Every scale this link tests lies in [0, k_hi0] (zone_scale is >= 0 and increasing for a
+    // validated braking law, beta > 0): the per-pair tables' "none" entries (0) then read as no
+    // certificate (PairBounds). A scale outside that would be an internal mismatch.
+    if (!(k_hi0 >= S(0))) return fail(Status::InternalMismatch);
     const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
     S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
     // Two levels (obstacle_set.hpp clusters): a cluster whose sphere the zone clears is skipped
@@ -546,23 +550,29 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         for (std::size_t g = 0; g < set.cluster_count(); ++g)  // bound: kMaxObstacleClusters
           ws.cluster_gap[g] = lower_bound_to_float(zone.gap_lower_bound(set.cluster_bound(g)));
       }
-      // Shapes j0, j0 + 1, ..., n - 1, 0, ..., j0 - 1. A cluster whose gap already reaches sep is
-      // passed whole (sep only decreases, so each of its remaining members would be skipped).
+      // Shapes j0, j0 + 1, ..., n - 1, 0, ..., j0 - 1 (`left` of them still to visit). A cluster
+      // whose gap already reaches sep is passed whole (sep only decreases, so each of its
+      // remaining members would be skipped).
       std::size_t j = j0;
-      for (std::size_t m = 0; m < set.size() && sep > S(0); ++m, j = j + 1 == set.size() ? 0 : j + 1) {  // bound: kMaxShapes
-        if (clustered && S(ws.cluster_gap[j / kObstacleClusterSize]) >= sep) {
-          const std::size_t end = set.cluster_end(j / kObstacleClusterSize);  // > j
-          const std::size_t stop = j0 > j ? j0 : set.size();  // the end of this lap
-          const std::size_t skip = (end < stop ? end : stop) - j;  // >= 1
-          m += skip - 1;
-          j += skip - 1;
-          continue;
+      std::size_t left = set.size();
+      while (left > 0 && sep > S(0)) {  // bound: kMaxShapes (each pass consumes >= 1 of `left`)
+        const std::size_t cur = j;
+        const std::size_t g = cur / kObstacleClusterSize;
+        const bool pass_cluster = clustered && S(ws.cluster_gap[g]) >= sep;
+        std::size_t step = 1;
+        if (pass_cluster) {
+          const std::size_t end = set.cluster_end(g);           // > cur
+          const std::size_t stop = j0 > cur ? j0 : set.size();  // the end of this lap
+          step = (end < stop ? end : stop) - cur;               // >= 1 and <= left
         }
-        if (zone.gap_lower_bound(set.shape(j).bound) >= sep) continue;
-        if (reuse && best_tab[j].stamp == best_lo_stamp && S(best_tab[j].lb) >= sep) continue;
+        left -= step;
+        j = cur + step == set.size() ? 0 : cur + step;
+        if (pass_cluster) continue;
+        if (zone.gap_lower_bound(set.shape(cur).bound) >= sep) continue;
+        if (reuse && best_tab[cur].stamp == best_lo_stamp && S(best_tab[cur].lb) >= sep) continue;
         // The link's certified free bounds (certified_distance) prune as well.
-        if (cert_own && certified_distance(best_kfree[j], best_cert_growth, k) >= sep) continue;
-        sep = min_num(sep, zone.distance(set, j, calls));
+        if (cert_own && certified_distance(best_kfree[cur], best_cert_growth, k) >= sep) continue;
+        sep = min_num(sep, zone.distance(set, cur, calls));
       }
     }
   }

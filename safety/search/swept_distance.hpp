@@ -8,8 +8,12 @@
 // minimum when its t is in [0,1], else the edge t = 0 or t = 1 on its side holds one (convexity;
 // issue 12: one or two 1-D problems instead of three plus two point-segment distances). Every 1-D problem
 // min_l |p + l a| - c l is solved exactly at its convex minimiser clamped to [0, 1].
-// Every candidate value is f at a feasible point, so rounding can only lift the result by the
-// rounding of one evaluation; callers add kSweptSlack-scaled slack (collision when <= slack).
+// Every candidate value is f at a feasible point. Rounding can lift the result by the rounding
+// of one evaluation and by the misplacement of the computed minimiser, which is small exactly
+// where it can be large: a badly placed l (k2 cancelling, perp tiny, aa k2 underflowing) means
+// g is flat there (tests/search/test_swept_triangle.cpp, OneEvaluationSolver*, checks it against
+// the previous three-candidate solver and brute force on adversarial cases); callers add the
+// 64 eps scale slack (collision when <= slack).
 // Status: an optional narrow phase (SearchConfig::narrow = NarrowPhase::ClosedForm); cross-checked
 // against GJK and brute force in tests/search/test_delta_search_swept.cpp.
 // Candidates (issue 12): each 1-D problem evaluates its minimiser clamped to [0,1] (one norm);
@@ -79,8 +83,9 @@ inline Min1<S> min_norm_minus_linear(const P3<S>& p, const P3<S>& a, S c) {
   if (aa > S(0) && k2 > S(0)) {
     const S l0 = -dot(p, a) / aa;  // closest axis point to the origin (the kink when q = 0)
     // q = perp + (l - l0) a, so g'(l) = (l - l0)|a|^2/|q| - c vanishes only on c's side of l0:
-    // the one root l0 + sign(c) h, the minimiser of the convex g over R. (aa k2 underflows only
-    // for |a| below ~1e-150 (float: 1e-19), where any l is within rounding of the minimum.)
+    // the one root l0 + sign(c) h, the minimiser of the convex g over R. (aa k2 >= eps aa^2 can
+    // underflow for |a| below ~1e-77 (float: ~3e-10 m); g then varies by at most |a| + |c| <=
+    // 2|a| over [0, 1], far below the slack, so any l is within it.)
     const P3<S> perp = p + l0 * a;  // component of p orthogonal to a
     const S h = std::fabs(c) * norm(perp) / std::sqrt(aa * k2);
     const S r = c < S(0) ? l0 - h : l0 + h;

@@ -47,10 +47,12 @@ namespace swept_detail {
 // (each solved at most once). The face candidates are all >= the plane bound min over l of
 // |n.(o(l) - v0)| - R(l) - rho (computed with the same roundings), so when the axis does not cross
 // the plane and that bound is >= the edges' minimum, they cannot lower it and are skipped: the
-// result is bit-identical to evaluating them (issue 12, sixth round).
+// result is bit-identical to evaluating them (issue 12, sixth round). skip_face = false evaluates
+// them always (the tests' reference for the skip).
 template <class S>
 inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
-                                      const Vec3<S>& v2, S rho, const Vec3<S>& N3, S nn) {
+                                      const Vec3<S>& v2, S rho, const Vec3<S>& N3, S nn,
+                                      bool skip_face = true) {
   constexpr S kInf = std::numeric_limits<S>::infinity();
   if (!all_finite<S>(z.o_a, z.o_b, z.R_a, z.R_b, v0, v1, v2, rho) || !(nn > S(0)))
     return -kInf;  // fail safe: collision (min_num would drop NaN); precondition violated
@@ -96,7 +98,7 @@ inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0,
   const S sb = dot(n, ob - v[0]);  // n.(o_b - v0)
   const bool crosses = (sa <= S(0) && sb >= S(0)) || (sa >= S(0) && sb <= S(0));
   const S plane = min_num(std::fabs(sa) - z.R_a, std::fabs(sb) - z.R_b) - rho;
-  if (crosses || !(plane >= f)) {
+  if (!skip_face || crosses || !(plane >= f)) {
     // Inward edge normals (N x edge): x projects into T iff all three are >= 0.
     const P3<S> m0 = cross(N, v[1] - v[0]), m1 = cross(N, v[2] - v[1]), m2 = cross(N, v[0] - v[2]);
     auto inside = [&](const P3<S>& x) {

@@ -64,8 +64,10 @@ void pair_trials(bool closed_form, PairStats& st) {
     const S k0s = S(k0);
     search_detail::PairBounds<S> pb{nullptr, nullptr, AnalyticZone<S>::growth(l),
                                     S(2) * z.rounding_slack()};
-    FreeBound fb{-1.0f, 0.0f};
-    float kc = std::numeric_limits<float>::infinity();
+    FreeBound fb;  // the search's "none" encoding: all-zero bytes (zero_entries)
+    float kc = 1.0f;
+    zero_entries(&fb, 1);
+    zero_entries(&kc, 1);
     pb.free = &fb;
     pb.kcoll = &kc;
     std::uint32_t calls = 0;
@@ -102,6 +104,8 @@ void pair_trials(bool closed_form, PairStats& st) {
       }
     } else if (cert.depth > S(0)) {
       search_detail::certify_collision(pb, 0, k0s, cert.depth);
+      if (kc == 0.0f) continue;  // none stored
+      EXPECT_GE(kc, std::numeric_limits<float>::min());  // a stored bound is > 0 (0 is "none")
       if (!(double(kc) < k0)) continue;
       ++st.coll_certs;
       for (int m = 0; m <= 4; ++m) {
@@ -131,6 +135,33 @@ void expect_pair_certificates(const char* name) {
       EXPECT_GT(st.coll_certs, 30);  // depth: closed form only
     }
   }
+}
+
+// The all-zero "none" encoding of the per-pair tables (search_workspace.hpp, zero_entries):
+// a collision bound at or below 0 (a deep overlap: the pair collides at every scale) is stored as
+// the smallest normal float, never as 0, which would read as "no certificate"; a larger bound
+// replaces nothing; NaN is not stored; a free bound is stored only when positive.
+TEST(CertifiedSteps, ZeroEncodingKeepsEveryStoredBoundPositive) {
+  float kc = 1.0f;
+  FreeBound fb{1.0f, 1.0f};
+  zero_entries(&kc, 1);
+  zero_entries(&fb, 1);
+  EXPECT_EQ(kc, 0.0f);
+  EXPECT_EQ(fb.kfree, 0.0f);
+  search_detail::PairBounds<double> pb{&fb, &kc, 2.0, 1e-12};
+  // A NaN depth extrapolates nothing: the bound is the scale where the pair collided.
+  search_detail::certify_collision(pb, 0, 0.1, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_GE(double(kc), 0.1);
+  EXPECT_LT(double(kc), 0.1001);
+  search_detail::certify_collision(pb, 0, 0.1, 5.0);  // k - m / G = 0.1 - 2.5 < 0
+  EXPECT_EQ(kc, std::numeric_limits<float>::min());
+  search_detail::certify_collision(pb, 0, 0.1, 0.0);  // bound 0.1: weaker, not stored
+  EXPECT_EQ(kc, std::numeric_limits<float>::min());
+  search_detail::certify_free(pb, 0, 0.1, 0.5);  // free for k < 0.1 + 0.5 / 2
+  EXPECT_GT(fb.kfree, 0.34f);
+  EXPECT_LE(double(fb.kfree), 0.35);
+  FreeBound none{0.0f, 0.0f};
+  EXPECT_EQ(search_detail::certified_distance(none, 2.0, 0.1), 0.0);
 }
 
 TEST(CertifiedSteps, PairCertificatesNeverCrossTheContactDouble) {

@@ -428,6 +428,97 @@ void corrupted_component_case() {
 TEST(StickyObstacleErrors, NanInAnyStoredComponentIsFoundDouble) { corrupted_component_case<double>(); }
 TEST(StickyObstacleErrors, NanInAnyStoredComponentIsFoundFloat) { corrupted_component_case<float>(); }
 
+// Differential check of validate()'s fast conjunction: the previous validate() (one detailed
+// check per shape, written out here from the public view of the set) and the current one give
+// the same status after every single-field corruption of every shape kind: each coordinate,
+// radius, inflation, bounding sphere, rounding scale, polytope range and kind, set to NaN, +-Inf,
+// beyond the domain, negative and a harmless value.
+template <class S>
+Status reference_validate(const ObstacleSet<S>& set) {
+  if (set.status() != Status::Ok) return set.status();
+  const S cap = (S(kMaxShapeRadius) + set.touch_tolerance()) * (S(1) + S(4) * eps<S>());
+  auto dom = [](const Vec3<S>& v) {
+    return is_finite(v) && std::fabs(v.x()) <= S(kMaxCoordinate) &&
+           std::fabs(v.y()) <= S(kMaxCoordinate) && std::fabs(v.z()) <= S(kMaxCoordinate);
+  };
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const ObstacleShape<S>& s = set.shape(i);
+    if (!is_finite(s.a) || !is_finite(s.b) || !is_finite(s.c) || !is_finite(s.radius) ||
+        !is_finite(s.inflate) || !is_finite(s.bound.c) || !is_finite(s.bound.r))
+      return Status::NonFinite;
+    if (s.radius < S(0) || s.inflate < S(0) || s.bound.r < S(0)) return Status::OutOfRange;
+    if (!(s.bound_scale == std::fmax(std::fabs(s.bound.c.x()),
+                                     std::fmax(std::fabs(s.bound.c.y()), std::fabs(s.bound.c.z())))))
+      return Status::InternalMismatch;
+    if (!dom(s.a) || !dom(s.b) || !dom(s.c) || s.radius > cap || s.inflate > cap)
+      return Status::OutOfRange;
+    if (s.kind == ObstacleKind::Polytope) {
+      if (s.count == 0 || s.count > kMaxPolytopeVertices ||
+          std::size_t(s.first) + std::size_t(s.count) > set.vertex_count())
+        return Status::InvalidArgument;
+    } else if (s.kind != ObstacleKind::Point && s.kind != ObstacleKind::Sphere &&
+               s.kind != ObstacleKind::Capsule && s.kind != ObstacleKind::Triangle) {
+      return Status::InvalidArgument;
+    }
+  }
+  return Status::Ok;  // the pool and the clusters are not corrupted by this test
+}
+
+template <class S>
+void validate_differential_case() {
+  const S inf = std::numeric_limits<S>::infinity();
+  const S values[] = {std::numeric_limits<S>::quiet_NaN(), inf, -inf, S(1e6), S(-1e-3), S(0.25)};
+  int cases = 0, refused = 0;
+  for (int kind = 0; kind < 5; ++kind) {
+    for (int field = 0; field < 19; ++field) {
+      for (const S x : values) {
+        auto set = std::make_unique<ObstacleSet<S>>();
+        const Vec3<S> p(S(1), S(0.5), S(1));
+        const Vec3<S> poly[4] = {p, p + Vec3<S>(S(0.1), S(0), S(0)), p + Vec3<S>(S(0), S(0.1), S(0)),
+                                 p + Vec3<S>(S(0), S(0), S(0.1))};
+        Status st = Status::Ok;
+        switch (kind) {
+          case 0: st = set->add_point(p, S(0.01)); break;
+          case 1: st = set->add_sphere(p, S(0.1), S(0.01)); break;
+          case 2: st = set->add_capsule(p, p + Vec3<S>(S(0.2), S(0), S(0)), S(0.1), S(0.01)); break;
+          case 3: st = set->add_triangle(poly[0], poly[1], poly[2], S(0.01)); break;
+          default: st = set->add_convex(poly, 4, S(0.01)); break;
+        }
+        ASSERT_EQ(st, Status::Ok);
+        auto& sh = const_cast<ObstacleShape<S>&>(set->shape(0));
+        if (field < 9) {
+          Vec3<S>* v[3] = {&sh.a, &sh.b, &sh.c};
+          (*v[field / 3])[field % 3] = x;
+        } else if (field < 12) {
+          sh.bound.c[field - 9] = x;
+        } else if (field == 12) {
+          sh.radius = x;
+        } else if (field == 13) {
+          sh.inflate = x;
+        } else if (field == 14) {
+          sh.bound.r = x;
+        } else if (field == 15) {
+          sh.bound_scale = x;
+        } else if (field == 16) {
+          sh.first = x > S(0) ? 3u : 0u;
+        } else if (field == 17) {
+          sh.count = x > S(1) ? 200u : (x > S(0) ? 0u : 5u);
+        } else {
+          sh.kind = static_cast<ObstacleKind>(x > S(0) ? 9 : 4);
+        }
+        const Status want = reference_validate(*set);
+        EXPECT_EQ(set->validate(), want) << "kind " << kind << " field " << field << " value " << x;
+        refused += want != Status::Ok ? 1 : 0;
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 5 * 19 * 6);
+  EXPECT_GT(refused, 300);  // most corruptions are refused; the harmless ones are not
+}
+TEST(StickyObstacleErrors, ValidateFastPathMatchesTheDetailedCheckDouble) { validate_differential_case<double>(); }
+TEST(StickyObstacleErrors, ValidateFastPathMatchesTheDetailedCheckFloat) { validate_differential_case<float>(); }
+
 // ---------------------------------------------------------------------------------------------
 // SpinningThickLink
 // ---------------------------------------------------------------------------------------------

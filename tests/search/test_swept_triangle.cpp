@@ -289,6 +289,72 @@ TEST(SweptTriangle, SharedVertexProblemsAndFaceSkipMatchTheFullComposition) {
   EXPECT_GT(skipped_face_lower, 300);  // the face is still evaluated where it matters
 }
 
+// The face skip is bit-identical (not only within the slack): the core with the skip and
+// without it return the same bits, in double and in float (the target's precision), on the
+// random triangles and on axes just above the face (where the face candidates decide).
+template <class S>
+void face_skip_bit_identical(unsigned seed) {
+  std::mt19937 rng(seed);
+  int checked = 0, face_decides = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const Tri c = random_tri(rng, k);
+    DangerZone<S> z;
+    z.o_a = c.z.o_a.cast<S>();
+    z.o_b = c.z.o_b.cast<S>();
+    z.R_a = S(c.z.R_a);
+    z.R_b = S(c.z.R_b);
+    const Vec3<S> v0 = c.v0.cast<S>(), v1 = c.v1.cast<S>(), v2 = c.v2.cast<S>();
+    if (!(triangle_closed_form_kappa(v0, v1, v2) > S(0))) continue;
+    const Vec3<S> N = (v1 - v0).cross(v2 - v0);
+    const S rho = S(c.rho);
+    const S with = swept_detail::round_cone_triangle_gap_core(z, v0, v1, v2, rho, N, N.norm(), true);
+    const S without =
+        swept_detail::round_cone_triangle_gap_core(z, v0, v1, v2, rho, N, N.norm(), false);
+    EXPECT_EQ(with, without) << k;
+    // The edges alone (the face term off by hand) are above it where the face decides.
+    S edges = round_cone_capsule_gap(z, v0, v1, rho);
+    edges = min_num(edges, round_cone_capsule_gap(z, v1, v2, rho));
+    edges = min_num(edges, round_cone_capsule_gap(z, v2, v0, rho));
+    if (without < edges - S(1e-4)) ++face_decides;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5000);
+  EXPECT_GT(face_decides, 500);
+}
+TEST(SweptTriangle, FaceSkipIsBitIdenticalDouble) { face_skip_bit_identical<double>(33); }
+TEST(SweptTriangle, FaceSkipIsBitIdenticalFloat) { face_skip_bit_identical<float>(34); }
+
+// The one-evaluation 1-D solver in float (the target): never above the true minimum (the
+// three-candidate reference in double on the same float inputs) by more than the float slack,
+// including |c| ~ |a| and kinks.
+TEST(SweptTriangle, OneEvaluationSolverFloat) {
+  using F = float;
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<D> u(-1, 1), p01(0, 1);
+  int checked = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Vec3<F> q = (0.8 * dz::test::draw3<Vec3<D>>(u, rng)).cast<F>();
+    Vec3<F> a = (0.8 * dz::test::draw3<Vec3<D>>(u, rng)).cast<F>();
+    F c = F(0.6 * u(rng));
+    switch (k % 6) {
+      case 1: c = a.norm() * F(1 + 1e-6 * u(rng)); break;   // |c| ~ |a|, both sides
+      case 2: c = -a.norm() * F(1 + 1e-6 * u(rng)); break;
+      case 3: q = F(-0.4 - 0.2 * p01(rng)) * a; break;          // the axis through the origin
+      case 4: a = Vec3<F>::Zero(); break;
+      case 5: a *= F(1e-6); break;
+      default: break;
+    }
+    const F one = swept_detail::min_norm_minus_linear(q, a, c).value;
+    const D truth = ref::min1(q.cast<D>(), a.cast<D>(), D(c)).value;
+    const D scale = 64 * double(std::numeric_limits<F>::epsilon()) *
+                    (1 + double(q.lpNorm<Eigen::Infinity>()) + double(a.lpNorm<Eigen::Infinity>()) +
+                     std::fabs(double(c)));
+    EXPECT_LE(double(one), truth + scale) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 20000);
+}
+
 }  // namespace
 
 namespace {
