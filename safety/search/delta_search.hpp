@@ -248,6 +248,16 @@ bool zone_collides_certified(const Zone& zone, const ObstacleSet<S>& set, std::u
   return false;
 }
 
+// Zero-length link (issue 12, seventh round): l is one point with one velocity (r_a == r_b,
+// v_a == v_b: the link between two intersecting joint axes, e.g. a spherical wrist) and that point
+// is prev's end point with the same velocity. Its zone at scale k is then exactly prev's end ball
+// B(r_b + k v_b, k |v_b|) as computed (same operands, same operations), which a certified zone
+// (a round cone: the convex hull of its end balls) contains: zone_l(k) is inside zone_prev(k).
+template <class S>
+inline bool is_end_ball_of(const LinkState<S>& l, const LinkState<S>& prev) {
+  return l.r_a == l.r_b && l.v_a == l.v_b && l.r_a == prev.r_b && l.v_a == prev.v_b;
+}
+
 // d_min of eq. 17: distance from the link segment to the whole inflated human, 0 on contact or on
 // any GJK status but Separated. Uses GJK's certified lower bound, so it never overestimates.
 template <class S>
@@ -341,10 +351,19 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   S best_cert_lo = S(1);
   S best_cert_growth = S(0);
   std::uint32_t best_lo_stamp = 0;  // stamp of the query that verified best_lo (0: none)
+  // The previous link, when its search was certified (is_end_ball_of): the table that holds its
+  // free bounds, its verified result and its beta*; nullptr when it was not searched so.
+  const FreeBound* prev_kfree = nullptr;
+  S prev_delta = S(0);
+  S prev_beta = S(0);
   zone.set_stop_gap(cfg.separation_precision);
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1 <= kMaxLinks
     const LinkState<S>& l = links[i];
     zone.set_warm(nullptr);
+    const FreeBound* const parent_kfree = prev_kfree;  // see is_end_ball_of
+    const S parent_delta = prev_delta;
+    const S parent_beta = prev_beta;
+    prev_kfree = nullptr;
     beta[i] = S(1);
     hit_of[i] = -1;
     link_lb[i] = S(0);
@@ -416,12 +435,32 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     if constexpr (Zone::kCertified) {
       pb.growth = Zone::growth(l);
       pb.slack = S(2) * zone.rounding_slack();  // zone at hi0: the largest of this link
-      zero_entries(cur_kfree, set.size());  // FreeBound{0, 0}: none
       zero_entries(ws.kcoll, set.size());   // 0: none
     }
     // One zone test at scale k; every status but Ok is a collision (fail safe).
     const bool certified =  // NaN slack: plain tests
         Zone::kCertified && cfg.certified_steps && pb.slack == pb.slack;
+    // A zero-length link inside the previous link's zone at every scale (is_end_ball_of, equal
+    // beta*: the same k for the same delta) inherits its proofs: every pair free for the previous
+    // link below kfree is free for this one (its free bounds, still valid distance bounds at this
+    // link's growth, which is <= the previous link's), and every delta <= the previous link's
+    // verified result is free (those bisection steps are certified without a test).
+    bool inherit = false;
+    if constexpr (Zone::kCertified) {
+      inherit = certified && parent_kfree != nullptr && i > 0 && is_end_ball_of(l, links[i - 1]) &&
+                beta[i] == parent_beta && pb.growth <= Zone::growth(links[i - 1]);
+      if (!inherit)
+        zero_entries(cur_kfree, set.size());  // FreeBound{0, 0}: none
+      else if (parent_kfree != cur_kfree)
+        copy_entries(cur_kfree, parent_kfree, set.size());
+    }
+    const S inherited_lo = inherit ? min_num(parent_delta, hi0) : S(-1);  // verified free
+    // This link as the next one's parent: the table holding its bounds and its verified result.
+    auto keep_as_parent = [&](const FreeBound* t, S d) {
+      prev_kfree = t;
+      prev_delta = d;
+      prev_beta = beta[i];
+    };
     // `prepared()`: the zone at k is built (on first call) and valid.
     auto zone_test = [&](auto&& prepared, S k, S k_keep, int& h) {
       if constexpr (Zone::kCertified) {
@@ -446,9 +485,10 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     };
     int hit = -1;
     zone.set_stamp(1);  // stamps: 1 = the query at hi0, b + 2 = bisection step b
-    if (ok_hi && !zone_test([&] { return ok_hi; }, k_hi0, k_hi0, hit)) {
+    if (ok_hi && (inherited_lo >= hi0 || !zone_test([&] { return ok_hi; }, k_hi0, k_hi0, hit))) {
       res.per_link_delta[i] = hi0;
       link_lb[i] = link_bound(k_hi0);
+      if (certified) keep_as_parent(cur_kfree, hi0);
       continue;
     }
     S k_hi = k_hi0;
@@ -460,6 +500,13 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       const S mid = lo + S(0.5) * (hi - lo);
       if (!(mid > lo && mid < hi)) break;  // scalar resolution reached
       ++res.iterations;
+      if (mid <= inherited_lo) {  // free by inheritance (is_end_ball_of): no zone, no test
+        ++res.certified_steps;
+        lo = mid;
+        lo_stamp = 0;  // no query of this link verified it (no warm-start bound to reuse)
+        hit = hit_hi;
+        continue;
+      }
       zone.set_stamp(b + 2);
       const S k_mid = law.zone_scale(mid) / beta[i];
       // The zone at k_mid is built only if a pair needs it: a step that the certificates decide
@@ -501,6 +548,9 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       FreeBound* t = best_kfree;
       best_kfree = cur_kfree;
       cur_kfree = t;
+      keep_as_parent(best_kfree, lo);
+    } else if (certified) {
+      keep_as_parent(cur_kfree, lo);
     }
     if (warm && lo < best_lo) {  // keep this link's axes for the separation pass
       best_lo = lo;

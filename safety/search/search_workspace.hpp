@@ -39,6 +39,17 @@ inline void zero_entries(T* p, std::size_t n) {
     std::memset(b + off, 0, bytes - off < kZeroChunkBytes ? bytes - off : kZeroChunkBytes);
 }
 
+// Copies n <= kMaxShapes entries of a per-shape table (the same chunks as zero_entries).
+template <class T>
+inline void copy_entries(T* dst, const T* src, std::size_t n) {
+  static_assert(std::is_trivially_copyable<T>::value, "memcpy needs a trivially copyable type");
+  unsigned char* d = reinterpret_cast<unsigned char*>(dst);
+  const unsigned char* s = reinterpret_cast<const unsigned char*>(src);
+  const std::size_t bytes = (n < kMaxShapes ? n : kMaxShapes) * sizeof(T);
+  for (std::size_t off = 0; off < bytes; off += kZeroChunkBytes)  // bound: as zero_entries
+    std::memcpy(d + off, s + off, bytes - off < kZeroChunkBytes ? bytes - off : kZeroChunkBytes);
+}
+
 struct SearchWorkspace {
   // [0] the link being searched, [1] the link with the smallest bisection result so far.
   WarmEntry warm[2][kMaxShapes];

@@ -20,13 +20,6 @@ using namespace dz_test;
 
 namespace {
 
-template <class S>
-Vec3<S> v3(std::uniform_real_distribution<double>& u, std::mt19937& rng, double s) {
-  const double x = u(rng);
-  const double y = u(rng);
-  const double z = u(rng);
-  return Vec3<S>(S(s * x), S(s * y), S(s * z));
-}
 
 // Reference gap of the round cone of l at scale k to the stored capsule (radius incl. T).
 template <class S>

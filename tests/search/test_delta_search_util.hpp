@@ -59,6 +59,14 @@ inline void nominal_state(JV<S>& q, JV<S>& qd) {
   }
 }
 
+// A random vector with components uniform in [-s, s] (u on [-1, 1]), drawn in x, y, z order.
+template <class S>
+inline Vec3<S> v3(std::uniform_real_distribution<double>& u, std::mt19937& rng, double s) {
+  const double x = u(rng);
+  const double y = u(rng);
+  const double z = u(rng);
+  return Vec3<S>(S(s * x), S(s * y), S(s * z));
+}
 template <class S>
 inline std::size_t links_of(const Chain<S>& c, const JV<S>& q, const JV<S>& qd,
                             LinkState<S> (&links)[kMaxJoints + 1]) {
