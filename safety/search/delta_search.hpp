@@ -179,6 +179,29 @@ inline S certified_distance(const FreeBound& f, S growth, S k) {
   const S d = growth * (S(f.kfree) - from) * (S(1) - S(64) * eps<S>());
   return d > S(0) && is_finite(d) ? d : S(0);
 }
+// min over the candidates cand[0, n) of certified_distance(t[cand[c]], growth, k), bit-identical
+// with one multiplication: G (kfree - max(k, kcert)) (1 - 64 eps) is non-decreasing in the
+// difference x = kfree - max(k, kcert) (G >= 0, rounding is monotone), so the minimum is taken on
+// x. An entry that certified_distance maps to 0 makes the minimum 0: x <= 0, or a product that
+// is not finite (x = +inf from kfree = +inf, or an overflow), which is tested at the largest x.
+template <class S>
+inline S min_certified_distance(const FreeBound* t, const std::uint16_t* cand, std::size_t n,
+                                S growth, S k) {
+  constexpr S kInf = std::numeric_limits<S>::infinity();
+  if (n == 0) return kInf;
+  S x_min = kInf, x_max = S(0);
+  for (std::size_t c = 0; c < n; ++c) {  // bound: kMaxShapes
+    const FreeBound& f = t[cand[c]];
+    const S x = S(f.kfree) - max_num(k, S(f.kcert));
+    if (!(x > S(0))) return S(0);
+    x_min = x < x_min ? x : x_min;
+    x_max = x > x_max ? x : x_max;
+  }
+  const S scale = S(1) - S(64) * eps<S>();
+  if (!is_finite(growth * x_max * scale)) return S(0);
+  const S d = growth * x_min * scale;
+  return d > S(0) && is_finite(d) ? d : S(0);
+}
 template <class S>
 inline void certify_collision(PairBounds<S>& pb, std::size_t j, S k, S depth) {
   const S m = depth - pb.slack;
@@ -478,9 +501,9 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // free bounds, the others by their broad margin at k_hi0 (nested zones), 0 if unknown.
     auto link_bound = [&](S k) {
       if (!certified) return S(0);
-      S b = noncand_lb - pb.slack;
-      for (std::size_t c = 0; c < n_cand0 && b > S(0); ++c)  // bound: kMaxShapes
-        b = min_num(b, certified_distance(cur_kfree[cand[c]], pb.growth, k));
+      const S b0 = noncand_lb - pb.slack;
+      if (!(b0 > S(0))) return S(0);
+      const S b = min_num(b0, min_certified_distance(cur_kfree, cand, n_cand0, pb.growth, k));
       return b > S(0) ? b : S(0);
     };
     int hit = -1;

@@ -157,6 +157,48 @@ TEST(CertifiedSteps, ZeroEncodingKeepsEveryStoredBoundPositive) {
   EXPECT_EQ(search_detail::certified_distance(none, 2.0, 0.1), 0.0);
 }
 
+// The link bound's one-multiplication minimum equals the minimum of certified_distance over the
+// candidates, bit for bit, on random tables with every special entry (none, kcert above k, kfree
+// = +inf or FLT_MAX, tiny and huge growth, 0 growth).
+template <class S>
+void expect_min_certified_distance(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  FreeBound t[64];
+  std::uint16_t cand[64];
+  int checked = 0, nonzero = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t n = std::size_t(trial % 9);
+    const S k = S(0.2 * u(rng));
+    for (std::size_t c = 0; c < n; ++c) {
+      const double r = u(rng);
+      FreeBound f{float(0.2 * u(rng) + 0.01), float(0.2 * u(rng))};
+      if (r < 0.03) f = FreeBound{0.0f, 0.0f};
+      else if (r < 0.05) f.kfree = std::numeric_limits<float>::infinity();
+      else if (r < 0.07) f.kfree = std::numeric_limits<float>::max();
+      else if (r < 0.5) f.kfree = float(double(k) + 0.05 * u(rng));
+      t[c + 3] = f;
+      cand[c] = std::uint16_t(c + 3);
+    }
+    const double g = u(rng);
+    const S growth = g < 0.05 ? S(0) : (g < 0.1 ? S(1e-30) : (g < 0.15 ? S(1e30) : S(10 * g)));
+    S ref = std::numeric_limits<S>::infinity();
+    for (std::size_t c = 0; c < n; ++c)
+      ref = std::fmin(ref, search_detail::certified_distance(t[cand[c]], growth, k));
+    const S got = search_detail::min_certified_distance(t, cand, n, growth, k);
+    EXPECT_EQ(got, ref) << trial;
+    ++checked;
+    nonzero += (got > S(0) && got < std::numeric_limits<S>::infinity()) ? 1 : 0;
+  }
+  EXPECT_GT(nonzero, checked / 20);
+}
+TEST(CertifiedSteps, MinCertifiedDistanceEqualsTheMinimumOfItsTermsDouble) {
+  expect_min_certified_distance<double>(5);
+}
+TEST(CertifiedSteps, MinCertifiedDistanceEqualsTheMinimumOfItsTermsFloat) {
+  expect_min_certified_distance<float>(6);
+}
+
 TEST(CertifiedSteps, PairCertificatesNeverCrossTheContactDouble) {
   expect_pair_certificates<double>("double");
 }
