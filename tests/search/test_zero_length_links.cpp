@@ -3,12 +3,13 @@
 // velocity (the Comau's wrist link between joints 4 and 5), has that link's end ball as its zone:
 // it inherits the previous link's free bounds and its verified result.
 //  * Detection: exactly the Comau's wrist link (link 4 after link 3), no link of the UR5e, and
-//    not after a one-ulp change of the point or the velocity.
+//    not after a one-ulp change of the point or the velocity; the count of every preset.
 //  * Mechanism: no narrow-phase test of the wrist link at a zone scale at or below the scale of
 //    the forearm's verified result (the plain bisection makes such tests in most scenes).
 //  * Results: every per-link delta equals the plain bisection's (all but a rounding-level few),
 //    each link's delta is verified free for that link by the reference, and the wrist link's is
 //    never below the forearm's (its zone lies inside the forearm's).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -111,6 +112,40 @@ TEST(ZeroLengthLinks, DetectsExactlyTheWristLink) {
     const std::size_t nu = links_of(ur, q, qd, links);
     for (std::size_t i = 1; i < nu; ++i)
       EXPECT_FALSE(search_detail::is_end_ball_of(links[i], links[i - 1])) << trial << " " << i;
+  }
+}
+
+// Zero-length links of each preset in random states (docs/wcet.md): the Comau has one, the
+// Franka Panda two, the KUKA iiwa three, the UR e-series none.
+TEST(ZeroLengthLinks, CountPerPreset) {
+  const Preset presets[] = {Preset::ComauSmartSix, Preset::Ur5e, Preset::Ur10e,
+                            Preset::FrankaPanda, Preset::KukaIiwa14};
+  const char* names[] = {"comau", "ur5e", "ur10e", "franka", "iiwa"};
+  for (int p = 0; p < 5; ++p) {
+    Chain<double> c;
+    ASSERT_EQ(make_preset(presets[p], c), Status::Ok);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int min_count = 1000, max_count = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      JV<double> q = JV<double>::Zero(), qd = JV<double>::Zero();
+      for (std::size_t j = 0; j < c.n_joints; ++j) {
+        const Eigen::Index e = static_cast<Eigen::Index>(j);
+        q[e] = 0.5 * (c.q_min[j] + c.q_max[j]) + 0.4 * u(rng) * (c.q_max[j] - c.q_min[j]);
+        qd[e] = 0.8 * u(rng) * c.qd_max[j];
+      }
+      LinkState<double> links[kMaxJoints + 1];
+      const std::size_t n = links_of(c, q, qd, links);
+      int count = 0;
+      for (std::size_t i = 1; i < n; ++i)
+        count += search_detail::is_end_ball_of(links[i], links[i - 1]) ? 1 : 0;
+      min_count = std::min(min_count, count);
+      max_count = std::max(max_count, count);
+    }
+    std::printf("zero-length links of %s: %d to %d\n", names[p], min_count, max_count);
+    const int expected[] = {1, 0, 0, 2, 3};  // a link between two intersecting axes
+    EXPECT_EQ(min_count, expected[p]) << names[p];
+    EXPECT_EQ(max_count, expected[p]) << names[p];
   }
 }
 
