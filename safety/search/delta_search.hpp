@@ -423,10 +423,24 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     if (!(k_hi0 >= S(0))) return fail(Status::InternalMismatch);
     const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
     S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
-    // Two levels (obstacle_set.hpp clusters): a cluster whose sphere the zone clears is skipped
-    // whole (its margin bounds every member's distance from below), else its members are tested.
+    // Three levels (obstacle_set.hpp clusters): a zone that clears the sphere of the whole set
+    // has no candidate (the link near the base, seventh round); a cluster whose sphere the zone
+    // clears is skipped whole; else its members are tested. Each sphere's margin bounds every
+    // member's distance from below.
     const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
-    for (std::size_t g = 0; g < set.cluster_count(); ++g) {  // bound: kMaxObstacleClusters
+    std::size_t n_clusters = set.cluster_count();
+    if (clustered) {
+      if constexpr (Zone::kCertified) {
+        const S m = zone.broad_margin(set.overall_bound());
+        if (m > S(0)) {
+          noncand_lb = m;
+          n_clusters = 0;
+        }
+      } else {
+        if (!zone.may_touch(set.overall_bound())) n_clusters = 0;
+      }
+    }
+    for (std::size_t g = 0; g < n_clusters; ++g) {  // bound: kMaxObstacleClusters
       if (clustered) {
         if constexpr (Zone::kCertified) {
           const S m = zone.broad_margin(set.cluster_bound(g));

@@ -29,3 +29,4 @@ dz_add_test(test_closed_form_domain test_closed_form_domain.cpp)
 dz_add_test(test_review_regressions test_review_regressions.cpp)
 dz_add_test(test_certified_steps test_certified_steps.cpp LABELS property TIMEOUT 300)  # 5 s Release (user), ASan not measured
 dz_add_test(test_zero_length_links test_zero_length_links.cpp)
+dz_add_test(test_broad_levels test_broad_levels.cpp)
