@@ -423,46 +423,46 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     if (!(k_hi0 >= S(0))) return fail(Status::InternalMismatch);
     const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
     S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
-    // Three levels (obstacle_set.hpp clusters): a zone that clears the sphere of the whole set
-    // has no candidate (the link near the base, seventh round); a cluster whose sphere the zone
-    // clears is skipped whole; else its members are tested. Each sphere's margin bounds every
-    // member's distance from below.
+    // Four levels (obstacle_set.hpp): a zone that clears the sphere of the whole set has no
+    // candidate (the link near the base, seventh round); a group or a cluster whose sphere the
+    // zone clears is skipped whole; else its members are tested. Each sphere's margin bounds
+    // every member's distance from below.
     const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
-    std::size_t n_clusters = set.cluster_count();
-    if (clustered) {
+    // Shape j: a candidate unless the broad test proves it free (nested zones).
+    auto visit = [&](std::size_t j) {
       if constexpr (Zone::kCertified) {
-        const S m = zone.broad_margin(set.overall_bound());
-        if (m > S(0)) {
-          noncand_lb = m;
-          n_clusters = 0;
+        const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
+        if (m > S(0)) {  // same test as may_touch
+          noncand_lb = min_num(noncand_lb, m);
+          return;
         }
       } else {
-        if (!zone.may_touch(set.overall_bound())) n_clusters = 0;
+        if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) return;
       }
-    }
-    for (std::size_t g = 0; g < n_clusters; ++g) {  // bound: kMaxObstacleClusters
-      if (clustered) {
-        if constexpr (Zone::kCertified) {
-          const S m = zone.broad_margin(set.cluster_bound(g));
-          if (m > S(0)) {
-            noncand_lb = min_num(noncand_lb, m);
-            continue;
-          }
-        } else {
-          if (!zone.may_touch(set.cluster_bound(g))) continue;
-        }
+      cand[n_cand++] = static_cast<std::uint16_t>(j);
+    };
+    // A level's test: true when its sphere proves every member free (the margin then joins
+    // noncand_lb).
+    auto clears = [&](const BoundingSphere<S>& b) {
+      if constexpr (Zone::kCertified) {
+        const S m = zone.broad_margin(b);
+        if (!(m > S(0))) return false;
+        noncand_lb = min_num(noncand_lb, m);
+        return true;
+      } else {
+        return !zone.may_touch(b);
       }
-      for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j) {  // bound: kObstacleClusterSize
-        if constexpr (Zone::kCertified) {
-          const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
-          if (m > S(0)) {  // same test as may_touch
-            noncand_lb = min_num(noncand_lb, m);
-            continue;
-          }
-        } else {
-          if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) continue;
+    };
+    if (!clustered) {
+      for (std::size_t j = 0; j < set.size(); ++j) visit(j);  // bound: kMaxShapes
+    } else if (!clears(set.overall_bound())) {
+      for (std::size_t h = 0; h < set.group_count(); ++h) {  // bound: kMaxObstacleGroups
+        if (clears(set.group_bound(h))) continue;
+        for (std::size_t g = set.group_begin(h); g < set.group_end(h); ++g) {  // bound: kObstacleGroupClusters
+          if (clears(set.cluster_bound(g))) continue;
+          for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j)  // bound: kObstacleClusterSize
+            visit(j);
         }
-        cand[n_cand++] = static_cast<std::uint16_t>(j);
       }
     }
     const std::size_t n_cand0 = n_cand;

@@ -5,8 +5,9 @@
 // applied through the support function, h'(d) = h(d) + rho |d|, i.e. the stored shape is the
 // Minkowski sum shape + B(0, rho): a superset of the input (conservative).
 // Every shape also keeps its caller-visible input index (DeltaResult::limiting_obstacle) and an
-// inflated bounding sphere for the broad phase; the set keeps one sphere enclosing them all, and
-// one per cluster of kObstacleClusterSize consecutive shapes (the broad phase's first level).
+// inflated bounding sphere for the broad phase; the set keeps one sphere enclosing them all, one
+// per cluster of kObstacleClusterSize consecutive shapes and one per group of
+// kObstacleGroupClusters consecutive clusters (the broad phase's levels).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -44,6 +45,11 @@ inline constexpr std::size_t kObstacleClusterSize = 8;
 inline constexpr std::size_t kObstacleClusterMinShapes = 4 * kObstacleClusterSize;
 inline constexpr std::size_t kMaxObstacleClusters =
     (kMaxShapes + kObstacleClusterSize - 1) / kObstacleClusterSize;
+// The level above (issue 12, seventh round): group h = clusters [h G, (h + 1) G), with a sphere
+// that encloses the inflated bounding spheres of all their shapes (G = kObstacleGroupClusters).
+inline constexpr std::size_t kObstacleGroupClusters = 8;
+inline constexpr std::size_t kMaxObstacleGroups =
+    (kMaxObstacleClusters + kObstacleGroupClusters - 1) / kObstacleGroupClusters;
 
 // One stored shape. Point/Sphere/Capsule are kept as a "swept segment" core [a, b] with total
 // radius r + rho (r = 0 for points, a = b for points and spheres); Triangle keeps its 3 vertices
@@ -151,6 +157,17 @@ class ObstacleSet {
     return (n_ + kObstacleClusterSize - 1) / kObstacleClusterSize;
   }
   const BoundingSphere<S>& cluster_bound(std::size_t g) const { return clusters_[g]; }
+  // Groups of kObstacleGroupClusters consecutive clusters: count, sphere enclosing the inflated
+  // bounding spheres of every shape of clusters [group_begin(h), group_end(h)).
+  std::size_t group_count() const {
+    return (cluster_count() + kObstacleGroupClusters - 1) / kObstacleGroupClusters;
+  }
+  const BoundingSphere<S>& group_bound(std::size_t h) const { return groups_[h]; }
+  static std::size_t group_begin(std::size_t h) { return h * kObstacleGroupClusters; }
+  std::size_t group_end(std::size_t h) const {
+    const std::size_t e = (h + 1) * kObstacleGroupClusters;
+    return e < cluster_count() ? e : cluster_count();
+  }
   static std::size_t cluster_begin(std::size_t g) { return g * kObstacleClusterSize; }
   std::size_t cluster_end(std::size_t g) const {
     const std::size_t e = (g + 1) * kObstacleClusterSize;
@@ -210,6 +227,14 @@ class ObstacleSet {
     for (std::size_t g = 0; g < cluster_count(); ++g) {  // bound: kMaxObstacleClusters
       if (!is_finite(clusters_[g].c) || !is_finite(clusters_[g].r)) return Status::NonFinite;
       if (clusters_[g].r < S(0)) return Status::OutOfRange;
+    }
+    for (std::size_t h = 0; h < group_count(); ++h) {  // bound: kMaxObstacleGroups
+      if (!is_finite(groups_[h].c) || !is_finite(groups_[h].r)) return Status::NonFinite;
+      if (groups_[h].r < S(0)) return Status::OutOfRange;
+    }
+    if (n_ > 0) {  // the sphere of the whole set (the candidate pass's first level)
+      if (!is_finite(overall_.c) || !is_finite(overall_.r)) return Status::NonFinite;
+      if (overall_.r < S(0)) return Status::OutOfRange;
     }
     return Status::Ok;
   }
@@ -356,11 +381,16 @@ class ObstacleSet {
     const std::size_t g = n_ / kObstacleClusterSize;
     const BoundingSphere<S> cl =
         n_ % kObstacleClusterSize == 0 ? s.bound : enclose(clusters_[g], s.bound);
+    const std::size_t h = g / kObstacleGroupClusters;
+    const BoundingSphere<S> gr = n_ % (kObstacleClusterSize * kObstacleGroupClusters) == 0
+                                     ? s.bound
+                                     : enclose(groups_[h], s.bound);
     if (!is_finite(all.c) || !is_finite(all.r) || !is_finite(s.bound.r) || !is_finite(cl.c) ||
-        !is_finite(cl.r))
+        !is_finite(cl.r) || !is_finite(gr.c) || !is_finite(gr.r))
       return Status::NonFinite;
     overall_ = all;
     clusters_[g] = cl;
+    groups_[h] = gr;
     shapes_[n_++] = s;
     ++next_ordinal_;
     return Status::Ok;
@@ -376,6 +406,7 @@ class ObstacleSet {
   Status status_{Status::Ok};      // sticky: first refusal since construction or clear()
   BoundingSphere<S> overall_{};
   BoundingSphere<S> clusters_[kMaxObstacleClusters]{};
+  BoundingSphere<S> groups_[kMaxObstacleGroups]{};
 };
 
 // Support-mapping view of one inflated obstacle, the B argument of gjk_distance/gjk_intersect.
