@@ -192,38 +192,68 @@ TEST(ZeroLengthLinks, WristLinkTestsNothingBelowTheForearmsResult) {
   EXPECT_GT(plain_below, inherited / 5);
 }
 
-// Per-link results equal the plain bisection's; the wrist link is verified free for itself at
-// its own delta by the reference, and its delta is never below the forearm's.
+// Per-link results equal the plain bisection's, and each thin link is verified free for itself
+// at its own delta by the reference. Variants (the outside review of the seventh round):
+//  * Thin: every link thin; the wrist link's delta is never below the forearm's.
+//  * Thick: the forearm (and every other trial the upper arm) thick, with clearances that put it
+//    inside its clearance (beta* = 0: the link rests and is skipped) or below 1, while the wrist
+//    stays thin: the wrist then inherits nothing (another beta*, or no searched parent); a stale
+//    parent from the link two back would be caught by the wrist's reference check. In every
+//    fourth trial the wrist is thick after a thin forearm instead (beta* < 1: its zone at a
+//    delta is larger than the forearm's end ball there): inheriting would exceed the plain
+//    bisection's result.
+//  * Shared: exact_per_link = false (each link starts at the current minimum): the same delta as
+//    the plain bisection, and every per-link result verified.
+enum class Variant { Thin, Thick, Shared };
 template <class S>
-void expect_results(unsigned seed) {
+void expect_results(unsigned seed, Variant v) {
   std::mt19937 rng(seed);
-  const auto chain = comau<S>();
-  int pairs = 0, same = 0, scenes = 0;
+  int pairs = 0, same = 0, scenes = 0, resting_forearm = 0;
   for (int trial = 0; trial < 120; ++trial) {
+    auto chain = comau<S>();
+    if (v == Variant::Thick) {
+      const double c3[3] = {0.1, 0.3, 0.6};
+      chain.clearance[3] = S(c3[trial % 3]);
+      chain.clearance[2] = trial % 2 ? S(0.1) : S(0);
+      if (trial % 4 == 3) {  // a thick wrist after a thin forearm: a larger scale than its parent's
+        chain.clearance[3] = S(0);
+        chain.clearance[4] = S(0.05);
+      }
+    }
     JV<S> q, qd;
     auto set = std::make_unique<ObstacleSet<S>>();
     if (!wrist_scene(rng, chain, q, qd, *set)) continue;
     SearchConfig<S> plain;
     SearchConfig<S> cfg = trial_config(trial, chain, plain);
     cfg.narrow = plain.narrow = (trial / 2) % 3 == 2 ? NarrowPhase::Gjk : NarrowPhase::ClosedForm;
+    if (v == Variant::Shared) cfg.exact_per_link = plain.exact_per_link = false;
     const auto r = delta_search(chain, q, qd, *set, cfg);
     const auto rp = delta_search(chain, q, qd, *set, plain);
     ASSERT_EQ(r.status, Status::Ok);
     ASSERT_EQ(rp.status, Status::Ok);
     ++scenes;
-    for (std::size_t i = 0; i < r.n_links; ++i) {
+    if (v == Variant::Shared) {
       ++pairs;
-      same += r.per_link_delta[i] == rp.per_link_delta[i] ? 1 : 0;
+      same += r.delta == rp.delta ? 1 : 0;
+    } else {
+      for (std::size_t i = 0; i < r.n_links; ++i) {
+        ++pairs;
+        same += r.per_link_delta[i] == rp.per_link_delta[i] ? 1 : 0;
+      }
     }
-    EXPECT_GE(r.per_link_delta[4], r.per_link_delta[3]) << trial;
-    // The reference gap of each link alone at its own delta (the wrist link's inherited).
+    if (v == Variant::Thin) {
+      EXPECT_GE(r.per_link_delta[4], r.per_link_delta[3]) << trial;
+    }
+    if (v == Variant::Thick && r.per_link_delta[3] == S(0) && r.per_link_delta[4] > S(0))
+      ++resting_forearm;
+    // The reference gap of each thin link alone at its own delta (the wrist link's inherited).
     LinkState<S> links[kMaxJoints + 1];
     links_of(chain, q, qd, links);
     BrakingLaw<S> law;
     ASSERT_EQ(make_braking_law(cfg.braking, qd, chain.n_joints, law), Status::Ok);
     for (std::size_t i = 0; i < r.n_links; ++i) {
       const double d = double(r.per_link_delta[i]);
-      if (!(d > 0)) continue;
+      if (!(d > 0) || chain.clearance[i] != S(0)) continue;  // the reference covers thin links
       const double k = 0.5 * d * (double(law.c0) + double(law.c1) * d);
       const LinkState<S>& l = links[i];
       const RefLink rl{l.r_a.template cast<double>(), l.r_b.template cast<double>(),
@@ -239,9 +269,20 @@ void expect_results(unsigned seed) {
   }
   EXPECT_GT(scenes, 100);
   EXPECT_GE(same, pairs - 2);
+  if (v == Variant::Thick) {
+    EXPECT_GT(resting_forearm, 10);
+  }
 }
 
-TEST(ZeroLengthLinks, PerLinkResultsEqualThePlainBisectionDouble) { expect_results<double>(21); }
-TEST(ZeroLengthLinks, PerLinkResultsEqualThePlainBisectionFloat) { expect_results<float>(22); }
+TEST(ZeroLengthLinks, PerLinkResultsEqualThePlainBisectionDouble) {
+  expect_results<double>(21, Variant::Thin);
+}
+TEST(ZeroLengthLinks, PerLinkResultsEqualThePlainBisectionFloat) {
+  expect_results<float>(22, Variant::Thin);
+}
+TEST(ZeroLengthLinks, ThickNeighboursDouble) { expect_results<double>(23, Variant::Thick); }
+TEST(ZeroLengthLinks, ThickNeighboursFloat) { expect_results<float>(24, Variant::Thick); }
+TEST(ZeroLengthLinks, SharedUpperBoundDouble) { expect_results<double>(25, Variant::Shared); }
+TEST(ZeroLengthLinks, SharedUpperBoundFloat) { expect_results<float>(26, Variant::Shared); }
 
 }  // namespace
