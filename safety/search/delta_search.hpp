@@ -655,10 +655,11 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
         left -= step;
         j = cur + step == set.size() ? 0 : cur + step;
         if (pass_cluster) continue;
-        if (zone.gap_lower_bound(set.shape(cur).bound) >= sep) continue;
-        if (reuse && best_tab[cur].stamp == best_lo_stamp && S(best_tab[cur].lb) >= sep) continue;
-        // The link's certified free bounds (certified_distance) prune as well.
+        // Three certified lower bounds of the pair's distance, the cheapest first: the link's
+        // free bound (certified_distance), the warm start's bound, the shape's sphere.
         if (cert_own && certified_distance(best_kfree[cur], best_cert_growth, k) >= sep) continue;
+        if (reuse && best_tab[cur].stamp == best_lo_stamp && S(best_tab[cur].lb) >= sep) continue;
+        if (zone.gap_lower_bound(set.shape(cur).bound) >= sep) continue;
         sep = min_num(sep, zone.distance(set, cur, calls));
       }
     }
