@@ -9,6 +9,15 @@
 #include <limits>
 
 namespace dz {
+// Forces inlining where gcc's -O3 heuristics keep a small hot helper out of line (issue 12,
+// eighth round: the candidate pass's and the broad tests' helpers, measured by callgrind in
+// docs/performance.md item 16). No effect on the values computed.
+#if defined(__GNUC__)
+#define DZ_HOT_INLINE __attribute__((always_inline))
+#else
+#define DZ_HOT_INLINE
+#endif
+
 
 template <class S>
 using Vec3 = Eigen::Matrix<S, 3, 1>;
@@ -42,6 +51,17 @@ inline bool is_finite(const Vec3<S>& v) {
 template <class S, class... T>
 inline bool all_finite(const T&... v) {
   return (S(0) + ... + finite_probe<S>(v)) == S(0);
+}
+
+// |v|_inf inline: Eigen's lpNorm<Infinity>() is an out-of-line reduction in gcc 12's -O3 build
+// (13 instructions and a call per vector; the slacks and broad tests compute it on every
+// narrow-phase query). The same value for finite components, exactly (a max rounds nothing). A
+// NaN component can give NaN or be dropped, as with Eigen's: callers test finiteness on their own.
+template <class S>
+inline S inf_norm(const Vec3<S>& v) {
+  const S x = std::fabs(v.x()), y = std::fabs(v.y()), z = std::fabs(v.z());
+  const S m = y > x ? y : x;
+  return z > m ? z : m;
 }
 
 // std::fmin / std::fmax without the library call (glibc's x86-64 fmin is an out-of-line

@@ -429,7 +429,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // every member's distance from below.
     const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
     // Shape j: a candidate unless the broad test proves it free (nested zones).
-    auto visit = [&](std::size_t j) {
+    auto visit = [&](std::size_t j) DZ_HOT_INLINE {
       if constexpr (Zone::kCertified) {
         const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
         if (m > S(0)) {  // same test as may_touch
@@ -443,7 +443,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     };
     // A level's test: true when its sphere proves every member free (the margin then joins
     // noncand_lb).
-    auto clears = [&](const BoundingSphere<S>& b) {
+    auto clears = [&](const BoundingSphere<S>& b) DZ_HOT_INLINE {
       if constexpr (Zone::kCertified) {
         const S m = zone.broad_margin(b);
         if (!(m > S(0))) return false;

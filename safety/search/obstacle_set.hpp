@@ -254,7 +254,7 @@ class ObstacleSet {
     return in_coordinate_domain(s.a) && in_coordinate_domain(s.b) && in_coordinate_domain(s.c) &&
            s.radius >= S(0) && s.radius <= cap && s.inflate >= S(0) && s.inflate <= cap &&
            s.bound.r >= S(0) && all_finite<S>(s.bound.c, s.bound.r) &&
-           s.bound_scale == s.bound.c.template lpNorm<Eigen::Infinity>() && kind_ok;
+           s.bound_scale == inf_norm(s.bound.c) && kind_ok;
   }
   // The detailed per-shape check, with the status of the first failure.
   Status shape_status(const ObstacleShape<S>& s, S cap) const {

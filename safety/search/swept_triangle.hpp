@@ -101,7 +101,7 @@ inline S round_cone_triangle_gap_core(const DangerZone<S>& z, const Vec3<S>& v0,
   if (!skip_face || crosses || !(plane >= f)) {
     // Inward edge normals (N x edge): x projects into T iff all three are >= 0.
     const P3<S> m0 = cross(N, v[1] - v[0]), m1 = cross(N, v[2] - v[1]), m2 = cross(N, v[0] - v[2]);
-    auto inside = [&](const P3<S>& x) {
+    auto inside = [&](const P3<S>& x) DZ_HOT_INLINE {
       return dot(m0, x - v[0]) >= S(0) && dot(m1, x - v[1]) >= S(0) && dot(m2, x - v[2]) >= S(0);
     };
     if (inside(oa)) f = min_num(f, std::fabs(sa) - z.R_a - rho);  // l = 0
@@ -132,9 +132,9 @@ inline S round_cone_triangle_gap(const DangerZone<S>& z, const Vec3<S>& v0, cons
 template <class S>
 inline S round_cone_triangle_slack(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
                                    const Vec3<S>& v2, S rho, S kappa) {
-  const S scale = S(1) + z.o_a.template lpNorm<Eigen::Infinity>() +
-                  z.o_b.template lpNorm<Eigen::Infinity>() + v0.template lpNorm<Eigen::Infinity>() +
-                  v1.template lpNorm<Eigen::Infinity>() + v2.template lpNorm<Eigen::Infinity>() +
+  const S scale = S(1) + inf_norm(z.o_a) +
+                  inf_norm(z.o_b) + inf_norm(v0) +
+                  inf_norm(v1) + inf_norm(v2) +
                   z.R_a + z.R_b + rho;
   return S(64) * eps<S>() * scale * kappa;
 }

@@ -89,8 +89,7 @@ template <class S>
 inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
                                const BoundingSphere<S>& s) {
   const S d = point_segment_distance(s.c, a, b);
-  const S scale = S(1) + a.template lpNorm<Eigen::Infinity>() +
-                  b.template lpNorm<Eigen::Infinity>() + s.c.template lpNorm<Eigen::Infinity>() +
+  const S scale = S(1) + inf_norm(a) + inf_norm(b) + inf_norm(s.c) +
                   rho + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
   return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
@@ -339,7 +338,7 @@ struct AnalyticZone {
   // Broad test with its certified margin (> 0: no contact, the distance exceeds it).
   S broad_margin(const BoundingSphere<S>& b) const {
     return search_detail::capsule_sphere_margin(z.o_a, axis, axis_l2, rho, broad_scale, b,
-                                                S(b.c.template lpNorm<Eigen::Infinity>()));
+                                                inf_norm(b.c));
   }
   S broad_margin(const ObstacleShape<S>& s) const {
     return search_detail::capsule_sphere_margin(z.o_a, axis, axis_l2, rho, broad_scale, s.bound,
