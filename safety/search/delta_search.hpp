@@ -379,6 +379,11 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   const FreeBound* prev_kfree = nullptr;
   S prev_delta = S(0);
   S prev_beta = S(0);
+  // Its candidate list, cand[0, prev_n_cand0), built at scale prev_k_hi0 with a valid zone, and
+  // the certified bound of its other shapes (noncand_b0 below).
+  std::size_t prev_n_cand0 = 0;
+  S prev_k_hi0 = S(0);
+  S prev_noncand_b0 = S(0);
   zone.set_stop_gap(cfg.separation_precision);
   for (std::size_t i = 0; i < nl; ++i) {  // bound: N + 1 <= kMaxLinks
     const LinkState<S>& l = links[i];
@@ -386,6 +391,9 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     const FreeBound* const parent_kfree = prev_kfree;  // see is_end_ball_of
     const S parent_delta = prev_delta;
     const S parent_beta = prev_beta;
+    const std::size_t parent_n_cand0 = prev_n_cand0;
+    const S parent_k_hi0 = prev_k_hi0;
+    const S parent_noncand_b0 = prev_noncand_b0;
     prev_kfree = nullptr;
     beta[i] = S(1);
     hit_of[i] = -1;
@@ -422,50 +430,6 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // certificate (PairBounds). A scale outside that would be an internal mismatch.
     if (!(k_hi0 >= S(0))) return fail(Status::InternalMismatch);
     const bool ok_hi = zone.prepare(l, k_hi0) == Status::Ok;
-    S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
-    // Four levels (obstacle_set.hpp): a zone that clears the sphere of the whole set has no
-    // candidate (the link near the base, seventh round); a group or a cluster whose sphere the
-    // zone clears is skipped whole; else its members are tested. Each sphere's margin bounds
-    // every member's distance from below.
-    const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
-    // Shape j: a candidate unless the broad test proves it free (nested zones).
-    auto visit = [&](std::size_t j) DZ_HOT_INLINE {
-      if constexpr (Zone::kCertified) {
-        const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
-        if (m > S(0)) {  // same test as may_touch
-          noncand_lb = min_num(noncand_lb, m);
-          return;
-        }
-      } else {
-        if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) return;
-      }
-      cand[n_cand++] = static_cast<std::uint16_t>(j);
-    };
-    // A level's test: true when its sphere proves every member free (the margin then joins
-    // noncand_lb).
-    auto clears = [&](const BoundingSphere<S>& b) DZ_HOT_INLINE {
-      if constexpr (Zone::kCertified) {
-        const S m = zone.broad_margin(b);
-        if (!(m > S(0))) return false;
-        noncand_lb = min_num(noncand_lb, m);
-        return true;
-      } else {
-        return !zone.may_touch(b);
-      }
-    };
-    if (!clustered) {
-      for (std::size_t j = 0; j < set.size(); ++j) visit(j);  // bound: kMaxShapes
-    } else if (!clears(set.overall_bound())) {
-      for (std::size_t h = 0; h < set.group_count(); ++h) {  // bound: kMaxObstacleGroups
-        if (clears(set.group_bound(h))) continue;
-        for (std::size_t g = set.group_begin(h); g < set.group_end(h); ++g) {  // bound: kObstacleGroupClusters
-          if (clears(set.cluster_bound(g))) continue;
-          for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j)  // bound: kObstacleClusterSize
-            visit(j);
-        }
-      }
-    }
-    const std::size_t n_cand0 = n_cand;
     // Certified steps (Zone::kCertified): per-pair bounds in k, reset for this link.
     PairBounds<S> pb{cur_kfree, ws.kcoll, S(0), S(0)};
     std::uint32_t narrow = 0;
@@ -491,12 +455,76 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       else if (parent_kfree != cur_kfree)
         copy_entries(cur_kfree, parent_kfree, set.size());
     }
+    // The zero-length link's zones are inside the previous link's at every scale, bit for bit
+    // (is_end_ball_of), so every shape that the previous link's candidate pass proved free at its
+    // scale prev_k_hi0 >= k_hi0 is free for this link at every scale it tests, with the same
+    // certified bound: this link takes that list (still whole in cand[0, n_cand0), swap-removal
+    // only permutes it) instead of its own pass, which found the same candidates (measured:
+    // 160 of 360 triangles on the Comau's wrist and forearm alike, docs/performance.md item 16).
+    const bool reuse_cands =
+        inherit && ok_hi && parent_n_cand0 <= set.size() && k_hi0 <= parent_k_hi0;
+    // Certified lower bound of the distance of the shapes off the list (link_bound), with the
+    // rounding slack of the zones that certified it.
+    S noncand_b0 = S(0);
+    if (reuse_cands) {
+      n_cand = parent_n_cand0;
+      noncand_b0 = parent_noncand_b0;
+    } else {
+      S noncand_lb = std::numeric_limits<S>::infinity();  // certified: min broad margin of the others
+      // Four levels (obstacle_set.hpp): a zone that clears the sphere of the whole set has no
+      // candidate (the link near the base, seventh round); a group or a cluster whose sphere the
+      // zone clears is skipped whole; else its members are tested. Each sphere's margin bounds
+      // every member's distance from below.
+      const bool clustered = Zone::kNested && ok_hi && set.size() >= kObstacleClusterMinShapes;
+      // Shape j: a candidate unless the broad test proves it free (nested zones).
+      auto visit = [&](std::size_t j) DZ_HOT_INLINE {
+        if constexpr (Zone::kCertified) {
+          const S m = ok_hi ? zone.broad_margin(set.shape(j)) : S(0);
+          if (m > S(0)) {  // same test as may_touch
+            noncand_lb = min_num(noncand_lb, m);
+            return;
+          }
+        } else {
+          if (Zone::kNested && ok_hi && !zone.may_touch(set.shape(j).bound)) return;
+        }
+        cand[n_cand++] = static_cast<std::uint16_t>(j);
+      };
+      // A level's test: true when its sphere proves every member free (the margin then joins
+      // noncand_lb).
+      auto clears = [&](const BoundingSphere<S>& b) DZ_HOT_INLINE {
+        if constexpr (Zone::kCertified) {
+          const S m = zone.broad_margin(b);
+          if (!(m > S(0))) return false;
+          noncand_lb = min_num(noncand_lb, m);
+          return true;
+        } else {
+          return !zone.may_touch(b);
+        }
+      };
+      if (!clustered) {
+        for (std::size_t j = 0; j < set.size(); ++j) visit(j);  // bound: kMaxShapes
+      } else if (!clears(set.overall_bound())) {
+        for (std::size_t h = 0; h < set.group_count(); ++h) {  // bound: kMaxObstacleGroups
+          if (clears(set.group_bound(h))) continue;
+          for (std::size_t g = set.group_begin(h); g < set.group_end(h); ++g) {  // bound: kObstacleGroupClusters
+            if (clears(set.cluster_bound(g))) continue;
+            for (std::size_t j = set.cluster_begin(g); j < set.cluster_end(g); ++j)  // bound: kObstacleClusterSize
+              visit(j);
+          }
+        }
+      }
+      noncand_b0 = noncand_lb - pb.slack;
+    }
+    const std::size_t n_cand0 = n_cand;
     const S inherited_lo = inherit ? min_num(parent_delta, hi0) : S(-1);  // verified free
     // This link as the next one's parent: the table holding its bounds and its verified result.
     auto keep_as_parent = [&](const FreeBound* t, S d) {
       prev_kfree = t;
       prev_delta = d;
       prev_beta = beta[i];
+      prev_n_cand0 = ok_hi ? n_cand0 : set.size() + 1;  // > size: no list to take
+      prev_k_hi0 = k_hi0;
+      prev_noncand_b0 = noncand_b0;
     };
     // `prepared()`: the zone at k is built (on first call) and valid.
     auto zone_test = [&](auto&& prepared, S k, S k_keep, int& h) {
@@ -515,7 +543,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // free bounds, the others by their broad margin at k_hi0 (nested zones), 0 if unknown.
     auto link_bound = [&](S k) {
       if (!certified) return S(0);
-      const S b0 = noncand_lb - pb.slack;
+      const S b0 = noncand_b0;
       if (!(b0 > S(0))) return S(0);
       const S b = min_num(b0, min_certified_distance(cur_kfree, cand, n_cand0, pb.growth, k));
       return b > S(0) ? b : S(0);
