@@ -10,8 +10,8 @@
 
 namespace dz {
 // Forces inlining where gcc's -O3 heuristics keep a small hot helper out of line (issue 12,
-// eighth round: the candidate pass's and the broad tests' helpers, measured by callgrind in
-// docs/performance.md item 16). No effect on the values computed.
+// eighth round: the candidate pass's two lambdas and the triangle closed form's `inside` test,
+// measured by callgrind in docs/performance.md item 16). No effect on the values computed.
 #if defined(__GNUC__)
 #define DZ_HOT_INLINE __attribute__((always_inline))
 #else

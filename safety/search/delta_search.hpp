@@ -379,8 +379,9 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
   const FreeBound* prev_kfree = nullptr;
   S prev_delta = S(0);
   S prev_beta = S(0);
-  // Its candidate list, cand[0, prev_n_cand0), built at scale prev_k_hi0 with a valid zone, and
-  // the certified bound of its other shapes (noncand_b0 below).
+  // Its candidate list, cand[0, prev_n_cand0), built at scale prev_k_hi0 (prev_has_cands: with a
+  // valid zone), and the certified bound of its other shapes (noncand_b0 below).
+  bool prev_has_cands = false;
   std::size_t prev_n_cand0 = 0;
   S prev_k_hi0 = S(0);
   S prev_noncand_b0 = S(0);
@@ -391,6 +392,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     const FreeBound* const parent_kfree = prev_kfree;  // see is_end_ball_of
     const S parent_delta = prev_delta;
     const S parent_beta = prev_beta;
+    const bool parent_has_cands = prev_has_cands;
     const std::size_t parent_n_cand0 = prev_n_cand0;
     const S parent_k_hi0 = prev_k_hi0;
     const S parent_noncand_b0 = prev_noncand_b0;
@@ -462,7 +464,7 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
     // only permutes it) instead of its own pass, which found the same candidates (measured:
     // 160 of 360 triangles on the Comau's wrist and forearm alike, docs/performance.md item 16).
     const bool reuse_cands =
-        inherit && ok_hi && parent_n_cand0 <= set.size() && k_hi0 <= parent_k_hi0;
+        inherit && ok_hi && parent_has_cands && k_hi0 <= parent_k_hi0;
     // Certified lower bound of the distance of the shapes off the list (link_bound), with the
     // rounding slack of the zones that certified it.
     S noncand_b0 = S(0);
@@ -522,7 +524,8 @@ DeltaResult<S> run_search(const DhChain<S, N>& chain, const JointVector<S, N>& q
       prev_kfree = t;
       prev_delta = d;
       prev_beta = beta[i];
-      prev_n_cand0 = ok_hi ? n_cand0 : set.size() + 1;  // > size: no list to take
+      prev_has_cands = ok_hi;
+      prev_n_cand0 = n_cand0;
       prev_k_hi0 = k_hi0;
       prev_noncand_b0 = noncand_b0;
     };

@@ -375,7 +375,7 @@ class ObstacleSet {
   Status commit(ObstacleShape<S>& s, int index) {
     const S slack = S(16) * eps<S>() * (S(1) + s.bound.c.template lpNorm<Eigen::Infinity>() + s.bound.r);
     s.bound.r += slack;
-    s.bound_scale = s.bound.c.template lpNorm<Eigen::Infinity>();
+    s.bound_scale = inf_norm(s.bound.c);  // the value shape_ok compares with
     s.input_index = index >= 0 ? index : next_ordinal_;
     const BoundingSphere<S> all = n_ == 0 ? s.bound : enclose(overall_, s.bound);
     const std::size_t g = n_ / kObstacleClusterSize;

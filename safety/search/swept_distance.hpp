@@ -140,9 +140,8 @@ inline S round_cone_capsule_gap(const DangerZone<S>& z, const Vec3<S>& ca, const
 // Rounding slack of the evaluation: collision is declared when gap <= slack (conservative).
 template <class S>
 inline S round_cone_capsule_slack(const DangerZone<S>& z, const Vec3<S>& ca, const Vec3<S>& cb, S r) {
-  const S scale = S(1) + inf_norm(z.o_a) +
-                  inf_norm(z.o_b) + inf_norm(ca) +
-                  inf_norm(cb) + z.R_a + z.R_b + r;
+  const S scale =
+      S(1) + inf_norm(z.o_a) + inf_norm(z.o_b) + inf_norm(ca) + inf_norm(cb) + z.R_a + z.R_b + r;
   return S(64) * eps<S>() * scale;
 }
 

@@ -132,10 +132,8 @@ inline S round_cone_triangle_gap(const DangerZone<S>& z, const Vec3<S>& v0, cons
 template <class S>
 inline S round_cone_triangle_slack(const DangerZone<S>& z, const Vec3<S>& v0, const Vec3<S>& v1,
                                    const Vec3<S>& v2, S rho, S kappa) {
-  const S scale = S(1) + inf_norm(z.o_a) +
-                  inf_norm(z.o_b) + inf_norm(v0) +
-                  inf_norm(v1) + inf_norm(v2) +
-                  z.R_a + z.R_b + rho;
+  const S scale = S(1) + inf_norm(z.o_a) + inf_norm(z.o_b) + inf_norm(v0) + inf_norm(v1) +
+                  inf_norm(v2) + z.R_a + z.R_b + rho;
   return S(64) * eps<S>() * scale * kappa;
 }
 

@@ -89,8 +89,7 @@ template <class S>
 inline S capsule_sphere_margin(const Vec3<S>& a, const Vec3<S>& b, S rho,
                                const BoundingSphere<S>& s) {
   const S d = point_segment_distance(s.c, a, b);
-  const S scale = S(1) + inf_norm(a) + inf_norm(b) + inf_norm(s.c) +
-                  rho + s.r;
+  const S scale = S(1) + inf_norm(a) + inf_norm(b) + inf_norm(s.c) + rho + s.r;
   const S m = d - (rho + s.r + S(64) * eps<S>() * scale);
   return is_finite(m) ? m : -std::numeric_limits<S>::infinity();  // see capsule_margin_finite
 }
